@@ -101,4 +101,19 @@ inline double json_number(const std::string& json, const std::string& key) {
   return std::atof(json.c_str() + pos + key.size() + 3);
 }
 
+/// summary.json without the lines that measure the machine rather than the
+/// run (wall-clock times, throughput, memory held) or say where the bed came from (a
+/// second run loads it from the cache): what two equal runs must share.
+inline std::string summary_without_machine_figures(const std::string& summary) {
+  std::string out, line;
+  std::istringstream in(summary);
+  while (std::getline(in, line)) {
+    bool machine = false;
+    for (const char* key : {"wall_s\"", "particle_steps_per_s", "bytes_per_particle", "\"bed\"", "\"bed_from_cache\""})
+      machine = machine || line.find(key) != std::string::npos;
+    if (!machine) out += line + "\n";
+  }
+  return out;
+}
+
 }  // namespace scincus::test

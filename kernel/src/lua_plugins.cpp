@@ -220,6 +220,9 @@ class LuaSensor : public SensorPlugin, LuaPluginBase {
     series_.append(row);
   }
 
+  // Whatever the script's function keeps in its Lua state is not saved.
+  bool supports_checkpoint() const override { return false; }
+
   void finish(World& world) override {
     if (finish_ref_ == LUA_NOREF) return;
     lua_State* L = ctx_->L;

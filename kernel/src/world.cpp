@@ -408,6 +408,7 @@ Series World::open_series(const std::string& name, const std::vector<std::string
 }
 
 void World::set_resuming(bool resuming) { impl_->resuming = resuming; }
+bool World::resuming() const { return impl_->resuming; }
 
 void World::save_state(StateWriter& out) const {
   const Impl& w = *impl_;

@@ -28,22 +28,14 @@ std::string scene_file(const std::string& dir, const std::string& duration) {
   return dir + "/s.yaml";
 }
 
-std::string without_wall_clock(const std::string& summary) {
-  std::string out, line;
-  std::istringstream in(summary);
-  while (std::getline(in, line))
-    if (line.find("\"wall_s\"") == std::string::npos && line.find("particle_steps_per_s") == std::string::npos)
-      out += line + "\n";
-  return out;
-}
-
 void expect_same_outputs(const std::string& a, const std::string& b) {
   for (const char* s : {"com_tracker", "joint_torque", "swim_summary", "markers"}) {
     std::string x = read_text(a + "/series/" + s + ".csv");
     EXPECT_GT(x.size(), 100u) << s;
     EXPECT_TRUE(x == read_text(b + "/series/" + s + ".csv")) << s << " differs";
   }
-  EXPECT_EQ(without_wall_clock(read_text(a + "/summary.json")), without_wall_clock(read_text(b + "/summary.json")));
+  EXPECT_EQ(scincus::test::summary_without_machine_figures(read_text(a + "/summary.json")),
+            scincus::test::summary_without_machine_figures(read_text(b + "/summary.json")));
 }
 
 TEST(Checkpoint, ResumedRunEqualsUninterruptedBitForBit) {

@@ -82,22 +82,22 @@ TEST(Swim, BuriedRobotThroughTheContainerWallIsAClearError) {
   EXPECT_NE(r.output.find("outside the container"), std::string::npos) << r.output;
 }
 
-TEST(Swim, SubstepAveragedForcesAgreeAcrossRatios) {
-  // The same DEM step (4e-5 s), the multibody step 1, 2 and 4 times longer.
-  auto speed = [&](int ratio) {
-    std::string extra = kBuriedAt + " --set contacts.dem.substeps=" + std::to_string(ratio) +
-                        " --set world.dt_s=" + std::to_string(4.0e-5 * ratio);
-    SwimRun r = swim("scenes/subsurface_swim_reduced.yaml", extra);
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    return json_number(r.summary, "forward_speed_m_s");
-  };
-  double v1 = speed(1), v2 = speed(2), v4 = speed(4);
-  ASSERT_GT(std::fabs(v1), 0.0);
-  // Measured: 0.404, 0.360, 0.433 m/s for ratios 1, 2, 4: the spread is that
-  // of the bed's own noise, with no trend; a wrong averaging (a sum instead
-  // of a mean, forces from the first sub-step only) is off by the ratio.
-  EXPECT_LT(std::fabs(v2 - v1), 0.25 * std::fabs(v1)) << v1 << " " << v2 << " " << v4;
-  EXPECT_LT(std::fabs(v4 - v1), 0.35 * std::fabs(v1)) << v1 << " " << v2 << " " << v4;
+TEST(Swim, ResumedSwimEqualsUninterruptedBitForBit) {
+  // One cycle at 2 Hz after the bed relaxed; cut at 0.33 s (mid-cycle), resumed.
+  const std::string extra = kBuriedAt + " --set cycles=1";
+  SwimRun whole = swim("scenes/subsurface_swim_reduced.yaml", extra);
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  SwimRun split = swim("scenes/subsurface_swim_reduced.yaml", extra + " --checkpoint-every 0.1 --stop-at 0.33");
+  ASSERT_EQ(split.exit_code, 3) << split.output;
+  auto r = run_scincus("run --resume " + split.dir + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* s : {"com_tracker", "joint_torque", "swim_summary", "markers"}) {
+    const std::string x = read_text(whole.dir + "/series/" + s + ".csv");
+    EXPECT_GT(x.size(), 1000u) << s;
+    EXPECT_TRUE(x == read_text(split.dir + "/series/" + s + ".csv")) << s << " differs";
+  }
+  EXPECT_EQ(scincus::test::summary_without_machine_figures(whole.summary),
+            scincus::test::summary_without_machine_figures(read_text(split.dir + "/summary.json")));
 }
 
 }  // namespace

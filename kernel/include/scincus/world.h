@@ -140,6 +140,9 @@ class World {
   void load_state(StateReader& in);
   /// In a resumed run, open_series continues the existing files.
   void set_resuming(bool resuming);
+  /// True while a resumed run sets up: plugins skip their start-of-run
+  /// outputs (load_state follows and restores where they were).
+  bool resuming() const;
 
   struct Impl;
   Impl& impl() { return *impl_; }

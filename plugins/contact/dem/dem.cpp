@@ -118,6 +118,7 @@ class Dem : public ContactPlugin {
     // --- particles ---
     const auto& list = p_.records("particles");
     Summary& sum = world.summary();
+    summary_ = &sum;
     if (!list.empty()) {
       ParticleArrays a;
       for (const auto& r : list) {
@@ -132,12 +133,8 @@ class Dem : public ContactPlugin {
       if (!(g.z() < 0)) throw p_.error("law", "a poured bed needs gravity along -z (world.gravity_m_s2)");
       prepare(world, c, diam, frac, -g.z());
       surface_z_ = rep_.surface_z;
-      sum.set("bed", rep_.from_cache ? "cache" : "poured");
-      sum.set("packing_fraction", rep_.packing_fraction);
-      sum.set("bed_surface_z_m", rep_.surface_z);
-      sum.set("bed_prep_wall_s", rep_.wall_s);
-      sum.set("bed_settle_time_s", rep_.settle_time_s);
-      sum.set("bed_from_cache", rep_.from_cache);
+      poured_ = true;
+      report_bed(sum);
       if (!cache_path_.empty()) sum.set("bed_cache_file", cache_path_);
     }
     engine_->set_dt(cfg.dt);
@@ -158,10 +155,39 @@ class Dem : public ContactPlugin {
     update_view();
     world.set_service("dem.bed", &view_);
     snapshot_every_ = p_.real("snapshot_interval_s");
-    if (snapshot_every_ > 0) write_snapshot(world);
+    if (snapshot_every_ > 0 && !world.resuming()) write_snapshot(world);
+    // Checked here, on the starting state, so that a resumed run (whose
+    // particles move faster mid-run) passes the same check as its start.
+    stable_dt_s_ = stable_dt_s(world);
+    rebuilds_at_start_ = engine_->stats().rebuilds;  // the bed preparation's are not the run's
   }
 
-  double max_stable_dt_s(const World& world) const override {
+  double max_stable_dt_s(const World&) const override { return stable_dt_s_; }
+
+  void save_state(StateWriter& out) const override {
+    engine_->save_state(out);
+    out.value(rebuilds_at_start_);
+    out.value(next_snapshot_);
+    out.value<std::int32_t>(snapshot_index_);
+    // The bed as the run first had it (a resumed run loads it from the cache).
+    out.value(rep_.from_cache);
+    out.value(rep_.wall_s);
+    out.value(rep_.settle_time_s);
+  }
+
+  void load_state(StateReader& in) override {
+    engine_->load_state(in);
+    in.value(rebuilds_at_start_);
+    in.value(next_snapshot_);
+    snapshot_index_ = in.value<std::int32_t>();
+    rep_.from_cache = in.value<bool>();
+    in.value(rep_.wall_s);
+    in.value(rep_.settle_time_s);
+    if (poured_) report_bed(*summary_);
+    update_view();
+  }
+
+  double stable_dt_s(const World& world) const {
     // Shortest contact: the two smallest particles, head-on at the largest
     // expected relative speed (the scene's, or what the initial state holds).
     const BedView v = engine_->view();
@@ -195,15 +221,12 @@ class Dem : public ContactPlugin {
   }
 
   long long particle_count() const override { return engine_ ? engine_->count() : 0; }
-  // The engine's neighbour lists and memory order are not saved yet, so a
-  // resumed bed would not continue bit-identically: refused, not faked.
-  bool supports_checkpoint() const override { return false; }
 
   void finish(World& world) override {
     if (!engine_) return;
     const dem::EngineStats st = engine_->stats();
     Summary& s = world.summary();
-    s.set("dem_neighbor_rebuilds", st.rebuilds);
+    s.set("dem_neighbor_rebuilds", st.rebuilds - rebuilds_at_start_);
     s.set("dem_pairs_per_particle", engine_->count() ? static_cast<double>(st.pairs) / engine_->count() : 0.0);
     s.set("dem_bytes_per_particle", engine_->count() ? static_cast<double>(st.bytes) / engine_->count() : 0.0);
     s.set("dem_kinetic_energy_J", st.kinetic_J);
@@ -250,6 +273,15 @@ class Dem : public ContactPlugin {
       if (!dem::save_bed(cache_path_, key, engine_->particles(), rep_))
         std::fprintf(stderr, "dem: warning: could not write the bed cache %s\n", cache_path_.c_str());
     }
+  }
+
+  void report_bed(Summary& sum) const {
+    sum.set("bed", rep_.from_cache ? "cache" : "poured");
+    sum.set("packing_fraction", rep_.packing_fraction);
+    sum.set("bed_surface_z_m", rep_.surface_z);
+    sum.set("bed_prep_wall_s", rep_.wall_s);
+    sum.set("bed_settle_time_s", rep_.settle_time_s);
+    sum.set("bed_from_cache", rep_.from_cache);
   }
 
   void collect_bodies(const World& world) {
@@ -372,6 +404,10 @@ class Dem : public ContactPlugin {
   std::string cache_path_;
   double pd_m_ = 0.00587, fill_m_ = 0, surface_z_ = NAN;
   int substeps_ = 1;
+  bool poured_ = false;
+  Summary* summary_ = nullptr;
+  double stable_dt_s_ = 0;
+  long long rebuilds_at_start_ = 0;
   double snapshot_every_ = 0, next_snapshot_ = 0;
   int snapshot_index_ = 0;
 };

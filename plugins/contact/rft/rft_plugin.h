@@ -45,6 +45,8 @@ class RftContact : public ContactPlugin {
   double max_stable_dt_s(const World& world) const override;
   void apply_forces(World& world) override;
   void finish(World& world) override;
+  void save_state(StateWriter& out) const override { out.value(max_force_N_); }
+  void load_state(StateReader& in) override { in.value(max_force_N_); }
 
  private:
   struct BodyModel {

@@ -85,6 +85,23 @@ class Accelerometer : public SensorPlugin {
     series_.append({t, pose.position_m.z(), v.z(), a.x(), a.y(), a.z(), mag, akin, depth});
   }
 
+  void save_state(StateWriter& out) const override {
+    clock_.save_state(out);
+    for (int k = 0; k < 3; ++k) out.value(prev_v_[k]);
+    out.value(prev_t_);
+    out.value(peak_);
+    out.value(peak_t_);
+    out.value(max_depth_);
+  }
+  void load_state(StateReader& in) override {
+    clock_.load_state(in);
+    for (int k = 0; k < 3; ++k) in.value(prev_v_[k]);
+    in.value(prev_t_);
+    in.value(peak_);
+    in.value(peak_t_);
+    in.value(max_depth_);
+  }
+
   void finish(World& world) override {
     Summary& s = world.summary();
     s.set("peak_acceleration_g", peak_);

@@ -54,6 +54,9 @@ class Camera : public SensorPlugin {
     render(world);
   }
 
+  // A video goes through one ffmpeg process that a resumed run cannot rejoin.
+  bool supports_checkpoint() const override { return false; }
+
   void finish(World& world) override {
     if (!renderer_) return;
     Summary& s = world.summary();

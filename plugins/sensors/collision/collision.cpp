@@ -51,6 +51,15 @@ class Collision : public SensorPlugin {
     prev_t_ = t;
   }
 
+  void save_state(StateWriter& out) const override {
+    out.value<std::int32_t>(state_);
+    for (double v : {prev_overlap_, prev_vn_, prev_t_, t_start_, t_end_, v_before_, v_after_}) out.value(v);
+  }
+  void load_state(StateReader& in) override {
+    state_ = in.value<std::int32_t>();
+    for (double* v : {&prev_overlap_, &prev_vn_, &prev_t_, &t_start_, &t_end_, &v_before_, &v_after_}) in.value(*v);
+  }
+
   void finish(World& world) override {
     Summary& s = world.summary();
     if (state_ == 2) {

@@ -71,6 +71,19 @@ class DragForce : public SensorPlugin {
     }
   }
 
+  void save_state(StateWriter& out) const override {
+    clock_.save_state(out);
+    out.value(n_);
+    out.value(psi_);
+    for (int k = 0; k < 5; ++k) { out.value(sum_[k]); out.value(sq_[k]); }
+  }
+  void load_state(StateReader& in) override {
+    clock_.load_state(in);
+    in.value(n_);
+    in.value(psi_);
+    for (int k = 0; k < 5; ++k) { in.value(sum_[k]); in.value(sq_[k]); }
+  }
+
   void finish(World& world) override {
     Summary& s = world.summary();
     s.set("drag_samples", static_cast<long long>(n_));

@@ -39,6 +39,9 @@ class Snapshots : public SensorPlugin {
     write(world);
   }
 
+  // The snapshot file is one stream with a running frame count: not resumable yet.
+  bool supports_checkpoint() const override { return false; }
+
   void finish(World& world) override {
     if (!open_) return;
     writer_.close();

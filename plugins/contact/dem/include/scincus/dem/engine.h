@@ -331,6 +331,44 @@ class Engine final : public EngineBase {
 
   long long rebuilds() const { return rebuilds_; }
 
+  void save_state(StateWriter& out) const override {
+    out.value<std::int32_t>(n_);
+    out.value(time_);
+    out.value(steps_);
+    out.value(rebuilds_);
+    out.value(need_rebuild_);
+    for (const auto* a : {&x_, &y_, &z_, &r_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &x0_}) out.vector(*a);
+    out.vector(id_);
+  }
+
+  void load_state(StateReader& in) override {
+    const auto n = in.value<std::int32_t>();
+    const auto time = in.value<double>();
+    const auto steps = in.value<long long>();
+    const auto rebuilds = in.value<long long>();
+    const bool need_rebuild = in.value<bool>();
+    std::vector<double> arrays[11];
+    for (auto& a : arrays) in.vector(a);
+    std::vector<std::int32_t> id;
+    in.vector(id);
+    bool sizes_ok = n >= 0 && id.size() == static_cast<std::size_t>(n) &&
+                    arrays[10].size() == 3 * static_cast<std::size_t>(n);
+    for (int k = 0; k < 10; ++k) sizes_ok = sizes_ok && arrays[k].size() == static_cast<std::size_t>(n);
+    if (!sizes_ok) throw InputError("DEM checkpoint: particle arrays of unequal length (corrupt)");
+    ParticleArrays p;
+    p.x.swap(arrays[0]); p.y.swap(arrays[1]); p.z.swap(arrays[2]); p.radius.swap(arrays[3]);
+    p.vx.swap(arrays[4]); p.vy.swap(arrays[5]); p.vz.swap(arrays[6]);
+    p.wx.swap(arrays[7]); p.wy.swap(arrays[8]); p.wz.swap(arrays[9]);
+    p.id.swap(id);
+    set_particles(p);  // memory order as saved: set_particles keeps it
+    x0_.swap(arrays[10]);
+    time_ = time;
+    steps_ = steps;
+    if (!need_rebuild) rebuild_list_at_reference();
+    need_rebuild_ = need_rebuild;
+    rebuilds_ = rebuilds;
+  }
+
  private:
   struct PairList {
     std::vector<std::int32_t> i, j;
@@ -433,6 +471,21 @@ class Engine final : public EngineBase {
       b.hi = hi;
       b.f.resize(6 * static_cast<std::size_t>(hi - b.lo));
     }
+  }
+
+  // The list in use was built when the particles stood at x0_, already
+  // sorted by cell: building it there again gives the same pairs in the same
+  // order (the sort is then the identity), hence the same forces.
+  void rebuild_list_at_reference() {
+    std::vector<double> cx(n_), cy(n_), cz(n_);
+    for (int i = 0; i < n_; ++i) {
+      cx[i] = x_[i]; cy[i] = y_[i]; cz[i] = z_[i];
+      x_[i] = x0_[3 * i]; y_[i] = x0_[3 * i + 1]; z_[i] = x0_[3 * i + 2];
+    }
+    rebuild();
+    for (int k = 0; k < n_; ++k)
+      if (perm_[k] != k) throw InputError("DEM checkpoint: particle order does not match its neighbour list (corrupt)");
+    x_.swap(cx); y_.swap(cy); z_.swap(cz);
   }
 
   int cell_coord(double v, int k) const {

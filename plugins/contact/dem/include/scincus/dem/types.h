@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "scincus/plugin.h"
+#include "scincus/state.h"
 
 namespace scincus::dem {
 
@@ -153,13 +154,18 @@ class EngineBase {
   virtual BedView view() const = 0;
   /// Canonical text of the law and its parameters (cache key, logs).
   virtual std::string law_description() const = 0;
+  /// Everything a resumed run needs to continue bit-identically at the same
+  /// thread count: particles in memory order, the neighbour list's reference
+  /// positions, time and counters. load_state rebuilds the list from those.
+  virtual void save_state(StateWriter& out) const = 0;
+  virtual void load_state(StateReader& in) = 0;
 };
 
 /// A plugin of kind "dem_law". Its factory returns one of these; the `dem`
 /// plugin calls make_engine. Implement it with LawPluginT<Law> (engine.h).
 class LawPlugin : public PluginBase {
  public:
-  static constexpr int kAbi = 1;  // bump when EngineBase/BedView change
+  static constexpr int kAbi = 2;  // bump when EngineBase/BedView change
   virtual int abi() const { return kAbi; }
   virtual std::unique_ptr<EngineBase> make_engine(const EngineConfig& config) const = 0;
   virtual std::string description() const = 0;
