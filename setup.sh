@@ -16,8 +16,11 @@ while [ $# -gt 0 ]; do
   shift
 done
 
+# slurmctld slurmd slurm-client munge: the single-node Slurm of tests/slurm/
+# (sweeps on a cluster, README.md).
 packages=(cmake g++ make pkg-config libbullet-dev libeigen3-dev libyaml-cpp-dev liblua5.4-dev lua5.4
-  libimgui-dev libosmesa6-dev libstb-dev libpng-dev libgtest-dev ffmpeg gnuplot-nox python3)
+  libimgui-dev libosmesa6-dev libstb-dev libpng-dev libgtest-dev ffmpeg gnuplot-nox python3
+  slurmctld slurmd slurm-client munge)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,8 +1,20 @@
 #!/usr/bin/env bash
 # Sets up and builds (as setup.sh, without the demo), then runs the whole test
 # suite with ctest. Works on a fresh Debian 12 machine by itself.
+# Then builds the suite again with AddressSanitizer and UndefinedBehaviorSanitizer
+# (build-asan/) and runs its fast tests (`ctest -L fast`); a sanitizer report
+# fails the run. SCINCUS_SANITIZER_TESTS=0 skips that second stage.
 set -euo pipefail
 cd "$(dirname "$0")"
+jobs="$(nproc 2>/dev/null || echo 2)"
 ./setup.sh --no-demo --build build
-cd build
-ctest --output-on-failure -j "$(nproc 2>/dev/null || echo 2)" --timeout 600
+(cd build && ctest --output-on-failure -j "$jobs" --timeout 600)
+
+if [ "${SCINCUS_SANITIZER_TESTS:-1}" != 0 ]; then
+  echo "== sanitizer build (ASan + UBSan): the fast tests =="
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCINCUS_SANITIZE=ON > /dev/null
+  cmake --build build-asan -j "$jobs" --target fast_tests
+  cd build-asan
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --output-on-failure -j "$jobs" --timeout 900 -L fast
+fi

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "lua_internal.h"
+#include "lua_sweep.h"
 #include "scincus/error.h"
 #include "scincus/scene.h"
 
@@ -199,6 +200,9 @@ int l_scene_name(lua_State* L) {
 
 // ---------------------------------------------------------------- options
 
+}  // namespace
+
+// Shared with the Slurm backend (lua_sweep.h).
 bool opt_bool(lua_State* L, int t, const char* name, bool def) {
   if (!lua_istable(L, t)) return def;
   lua_getfield(L, t, name);
@@ -238,6 +242,8 @@ std::string opt_string(lua_State* L, int t, const char* name, const std::string&
   return v;
 }
 
+namespace {
+
 void check_options(lua_State* L, int t, std::initializer_list<const char*> known, const char* what) {
   if (lua_isnoneornil(L, t)) return;
   luaL_checktype(L, t, LUA_TTABLE);
@@ -255,6 +261,8 @@ void check_options(lua_State* L, int t, std::initializer_list<const char*> known
   }
 }
 
+}  // namespace
+
 std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream ss;
@@ -262,21 +270,33 @@ std::string read_text_file(const std::string& path) {
   return ss.str();
 }
 
-// The last lines of a child's stderr, for the error of a failed run.
-std::string tail_of(const std::string& path, size_t max_chars = 2000) {
+std::string tail_of(const std::string& path, size_t max_chars) {
   std::string s = read_text_file(path);
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
   if (s.size() > max_chars) s = "..." + s.substr(s.size() - max_chars);
   return s;
 }
 
-// Pushes the summary of a run directory's summary.json (nil when absent).
 void push_summary_file(lua_State* L, const std::string& dir) {
   std::string f = dir + "/summary.json";
   std::error_code ec;
   if (fs::is_regular_file(f, ec)) push_yaml_file(L, f, true);
   else lua_newtable(L);
 }
+
+std::string describe_set(const std::vector<std::string>& as) {
+  std::string s;
+  for (const auto& a : as) s += (s.empty() ? "" : ", ") + a;
+  return s;
+}
+
+std::string sweep_run_dir(const std::string& root, int index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "run_%03d", index);
+  return root + "/" + name;
+}
+
+namespace {
 
 // ---------------------------------------------------------------- run
 
@@ -471,18 +491,25 @@ void progress_line(int done, int total, const std::vector<double>& running_fract
   std::fflush(stderr);
 }
 
-std::string describe_set(const std::vector<std::string>& as) {
-  std::string s;
-  for (const auto& a : as) s += (s.empty() ? "" : ", ") + a;
-  return s;
-}
-
-// scincus.sweep(scene, sets, {jobs=, out=, threads=, check=, series=, quiet=, in_process=})
+// scincus.sweep(scene, sets, {jobs=, out=, threads=, check=, series=, quiet=, in_process=,
+//                              backend=, and the Slurm backend's options})
 int l_sweep(lua_State* L) {
   Context& ctx = context(L);
   SceneBox& box = check_scene(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
-  check_options(L, 3, {"jobs", "out", "threads", "check", "series", "quiet", "in_process"}, "sweep");
+  check_options(L, 3, {"jobs", "out", "threads", "check", "series", "quiet", "in_process", "backend", "cores",
+                       "memory", "time", "partition", "sbatch_args", "wait", "poll_s", "checkpoint_every",
+                       "prepare", "job_name"},
+                "sweep");
+  const std::string backend = opt_string(L, 3, "backend", "local");
+  if (backend != "local" && backend != "slurm")
+    raise(L, 2, "sweep: option 'backend': unknown backend '" + backend + "' (known: local, slurm)");
+  if (backend == "local" && lua_istable(L, 3))
+    for (const auto& name : kSlurmOnlyOptions) {
+      const bool given = lua_getfield(L, 3, name.c_str()) != LUA_TNIL;
+      lua_pop(L, 1);
+      if (given) raise(L, 2, "sweep: option '" + name + "' is for backend = \"slurm\"");
+    }
   int jobs = static_cast<int>(opt_int(L, 3, "jobs", cores()));
   if (jobs < 1) raise(L, 2, "sweep: jobs must be at least 1");
   std::string out = opt_string(L, 3, "out", "");
@@ -494,6 +521,7 @@ int l_sweep(lua_State* L) {
   bool jobs_given = lua_istable(L, 3) && lua_getfield(L, 3, "jobs") != LUA_TNIL;
   if (lua_istable(L, 3)) lua_pop(L, 1);
   bool lua_plugin = false;
+  SweepPlan plan;
 
   // Every set is checked before anything runs.
   const lua_Integer len = luaL_len(L, 2);  // may come from a __len metamethod
@@ -517,6 +545,28 @@ int l_sweep(lua_State* L) {
     if (uses_lua_plugin(ctx, plugin_kinds_names(rs))) lua_plugin = in_process = true;
     scenes.push_back(std::move(s));
     durations.push_back(rs.world.has("duration_s") ? rs.world.real("duration_s") : 0.0);
+    if (backend == "slurm") plan.resolved.push_back(std::move(rs));
+  }
+
+  if (backend == "slurm") {
+    // Cluster nodes run `scincus run`: a plugin living in this script's Lua
+    // state cannot go there.
+    if (lua_plugin) raise(L, 2, "sweep: backend 'slurm': the scene uses a plugin written in Lua, which runs only in this process");
+    if (in_process) raise(L, 2, "sweep: option 'in_process' does not go with backend = \"slurm\"");
+    plan.scene_path = box.path;
+    plan.scene_assignments = box.assignments;
+    plan.sets = sets;
+    plan.sets_index = 2;
+    plan.options_index = lua_istable(L, 3) ? 3 : 0;
+    plan.out = out;
+    plan.threads = threads;
+    plan.jobs_given = jobs_given;
+    plan.jobs = jobs;
+    plan.check = check;
+    plan.series = want_series;
+    plan.quiet = quiet;
+    sweep_on_slurm(L, plan);
+    return 1;
   }
 
   std::string root;
@@ -527,11 +577,7 @@ int l_sweep(lua_State* L) {
     make_dirs(L, out);
     root = checked_path(L, out, Access::Write);
   }
-  auto run_dir = [&](int i) {
-    char name[32];
-    std::snprintf(name, sizeof name, "run_%03d", i);
-    return root + "/" + name;
-  };
+  auto run_dir = [&](int i) { return sweep_run_dir(root, i); };
 
   lua_createtable(L, n, 0);
   int results = lua_gettop(L);

@@ -386,3 +386,51 @@ TEST(DemFaults, TooCoarseStepBlowsUpIntoSimulationError) {
     EXPECT_NE(std::string(ex.what()).find("left the container"), std::string::npos) << ex.what();
   }
 }
+
+TEST(DemState, SavedAndLoadedEngineContinuesBitIdentically) {
+  HertzCoulomb::Params p;
+  BedSpec s;
+  s.container.hi[0] = 0.06; s.container.hi[1] = 0.05; s.container.hi[2] = 1;
+  s.fill_depth = 0.03;
+  EngineConfig c;
+  c.container = s.container;
+  c.threads = 2;
+  Engine<HertzCoulomb> a(c, p), b(c, p);
+  a.set_particles(pour(s));
+  a.run(2500);  // falling and colliding: the list has been rebuilt and re-sorted
+  scincus::StateWriter out;
+  a.save_state(out);
+  scincus::StateReader in(out.buffer().data(), out.buffer().size(), "test");
+  b.load_state(in);
+  EXPECT_TRUE(in.at_end());
+  EXPECT_GT(a.rebuilds(), 1);
+  a.run(2500);
+  b.run(2500);
+  const ParticleArrays x = a.particles(), y = b.particles();
+  ASSERT_EQ(x.size(), y.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    ASSERT_EQ(x.x[i], y.x[i]) << i;
+    ASSERT_EQ(x.vz[i], y.vz[i]) << i;
+    ASSERT_EQ(x.wy[i], y.wy[i]) << i;
+  }
+  EXPECT_EQ(a.time_s(), b.time_s());
+  EXPECT_EQ(a.rebuilds(), b.rebuilds());
+}
+
+TEST(DemState, NonFiniteParticleStateIsRefused) {
+  HertzCoulomb::Params p;
+  Engine<HertzCoulomb> a(open_config(1e-5), p), b(open_config(1e-5), p);
+  ParticleArrays two;
+  two.push(0, 0, 0, r1);
+  two.push(0.01, 0, NAN, r1);
+  a.set_particles(two);
+  scincus::StateWriter out;
+  a.save_state(out);
+  scincus::StateReader in(out.buffer().data(), out.buffer().size(), "test");
+  try {
+    b.load_state(in);
+    FAIL() << "accepted a NaN position";
+  } catch (const scincus::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+  }
+}

@@ -355,6 +355,13 @@ class Engine final : public EngineBase {
                     arrays[10].size() == 3 * static_cast<std::size_t>(n);
     for (int k = 0; k < 10; ++k) sizes_ok = sizes_ok && arrays[k].size() == static_cast<std::size_t>(n);
     if (!sizes_ok) throw InputError("DEM checkpoint: particle arrays of unequal length (corrupt)");
+    // A state the engine itself never writes (non-finite, non-positive radius)
+    // would reach the cell grid's float-to-int conversions: refused.
+    bool values_ok = std::isfinite(time) && steps >= 0 && rebuilds >= 0;
+    for (const auto& a : arrays)
+      for (double v : a) values_ok = values_ok && std::isfinite(v);
+    for (double r : arrays[3]) values_ok = values_ok && r > 0;
+    if (!values_ok) throw InputError("DEM checkpoint: non-finite particle state or non-positive radius (corrupt)");
     ParticleArrays p;
     p.x.swap(arrays[0]); p.y.swap(arrays[1]); p.z.swap(arrays[2]); p.radius.swap(arrays[3]);
     p.vx.swap(arrays[4]); p.vy.swap(arrays[5]); p.vz.swap(arrays[6]);
