@@ -119,6 +119,9 @@ function M.sweep(scene, sets, o, subdir, keep_series)
       for k, v in pairs(sets[i]) do what[#what + 1] = k .. "=" .. tostring(v) end
       io.stderr:write(string.format("warning: %s run %d (%s) %s: %s\n", subdir, i, table.concat(what, ", "),
                                     r.status, r.error or "?"))
+      -- What a failed run measured up to its failure is not a result: kept
+      -- aside (r.partial_summary) so that tables and plots show NaN.
+      r.partial_summary, r.summary, r.series = r.summary, {}, nil
     end
   end
   return rs

@@ -308,11 +308,58 @@ struct RunRequest {
   bool series = true;
 };
 
+bool has_parent_component(const std::string& path) {
+  for (const auto& part : fs::path(path)) if (part == "..") return true;
+  return false;
+}
+
+// Under --sandbox, the files and programs a scene's plugins would use (their
+// path-typed parameters) must stay inside what the sandbox allows, like the
+// script's own file access: checked before anything runs.
+void check_sandbox_paths(lua_State* L, const ResolvedScene& rs, const std::string& what) {
+  Context& ctx = context(L);
+  if (!ctx.sandbox) return;
+  auto inside = [&](const std::string& path, bool reading) {
+    const std::string canon = canonical_for_check(path);
+    if (canon.empty()) return false;
+    if (path_is_under(canon, ctx.out_dir)) return true;
+    if (reading)
+      for (const auto& root : ctx.read_roots)
+        if (path_is_under(canon, root)) return true;
+    return false;
+  };
+  for (const ScenePath& p : scene_paths(rs, ctx.registry)) {
+    const std::string where = what + p.key + " = '" + p.value + "': ";
+    switch (p.use) {
+      case PathUse::Program:
+        if (!p.is_default) raise(L, 2, where + "sandbox: a sandboxed script's scene may not name a program to start");
+        break;
+      case PathUse::Read:
+        // Relative names are looked up beside the scene and in the project.
+        if (fs::path(p.value).is_absolute() && !inside(p.value, true))
+          raise(L, 2, where + "sandbox: refusing to read outside the script's folders");
+        else if (has_parent_component(p.value)) raise(L, 2, where + "sandbox: refusing a path with '..'");
+        break;
+      case PathUse::Write:
+        if (has_parent_component(p.value)) raise(L, 2, where + "sandbox: refusing a path with '..'");
+        if (!inside(p.value, false))
+          raise(L, 2, where + "sandbox: refusing to write outside the output directory " + ctx.out_dir);
+        break;
+      case PathUse::WriteInRun:
+        if (fs::path(p.value).is_absolute() || has_parent_component(p.value))
+          raise(L, 2, where + "sandbox: must be a folder inside the run directory (relative, without '..')");
+        break;
+      case PathUse::None: break;
+    }
+  }
+}
+
 // Runs a scene in this process and pushes the result table.
 void run_in_process(lua_State* L, const Scene& scene, const RunRequest& req, int params_index) {
   Context& ctx = context(L);
   check_wall(L);
   ResolvedScene rs = guarded(L, "", [&] { return resolve_scene(scene, ctx.registry); });
+  check_sandbox_paths(L, rs, "");
   std::string dir;
   bool temp = req.out.empty();
   if (temp) {
@@ -542,6 +589,7 @@ int l_sweep(lua_State* L) {
                                  s = build_scene(box, sets[i - 1]);
                                  return resolve_scene(*s, ctx.registry);
                                });
+    check_sandbox_paths(L, rs, "sweep set #" + std::to_string(i) + ": ");
     if (uses_lua_plugin(ctx, plugin_kinds_names(rs))) lua_plugin = in_process = true;
     scenes.push_back(std::move(s));
     durations.push_back(rs.world.has("duration_s") ? rs.world.real("duration_s") : 0.0);

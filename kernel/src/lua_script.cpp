@@ -393,6 +393,8 @@ int run_lua_script(const ScriptOptions& options) {
       return 2;
     }
     ctx->read_roots.push_back(ctx->script_dir);
+    // Prepared DEM beds go to a cache inside the sandbox, not the user's.
+    ::setenv("SCINCUS_CACHE_DIR", (ctx->out_dir + "/cache").c_str(), 1);
 #ifdef SCINCUS_SOURCE_DIR
     {
       std::string scenes = canonical_for_check(std::string(SCINCUS_SOURCE_DIR) + "/scenes");

@@ -594,7 +594,9 @@ void collect_paths(const ParamSet& set, const std::vector<ParamDecl>& decls, con
     std::string key = join_key(set.path, d.name);
     if (d.type == ParamType::String && d.path_use != PathUse::None) {
       const std::string& v = set.string(d.name);
-      if (!v.empty()) out.push_back({key, v, d.path_use});
+      const bool is_default = d.default_value && std::holds_alternative<std::string>(*d.default_value) &&
+                              std::get<std::string>(*d.default_value) == v;
+      if (!v.empty()) out.push_back({key, v, d.path_use, is_default});
     } else if (d.type == ParamType::Record) {
       collect_paths(set.record(d.name), d.children, registry, out);
     } else if (d.type == ParamType::RecordList) {

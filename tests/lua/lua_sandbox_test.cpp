@@ -106,6 +106,31 @@ print("SANDBOX", scincus.sandbox)
   EXPECT_TRUE(file_exists(dir + "/out/sweep/run_002/summary.json"));
 }
 
+TEST_F(LuaSandbox, ScenePathsOutsideTheSandboxAreRefusedBeforeTheRun) {
+  // A scene's plugins name files and programs through their parameters: a
+  // shared script must not reach outside the sandbox through them either.
+  const Forbidden cases[] = {
+      {"s:set('sensors.camera', {ffmpeg = '/bin/sh'}); s:run{out = 'out/r', quiet = true}",
+       "sensors.camera.ffmpeg = '/bin/sh': sandbox: a sandboxed script's scene may not name a program"},
+      {"s:set('sensors.camera', {folder = '../../pwned'}); s:run{out = 'out/r', quiet = true}",
+       "sensors.camera.folder = '../../pwned': sandbox: must be a folder inside the run directory"},
+      {"s:set('contacts.dem', {cache_dir = '/tmp/pwned_cache', particles = {{position_m = {0, 0, 0.1}}}});"
+       " s:run{out = 'out/r', quiet = true}",
+       "contacts.dem.cache_dir = '/tmp/pwned_cache': sandbox: refusing to write outside the output directory"},
+      {"s:set('contacts.rft', {medium = '/etc/passwd'}); s:run{out = 'out/r', quiet = true}",
+       "contacts.rft.medium = '/etc/passwd': sandbox: refusing to read outside the script's folders"},
+      {"s:set('contacts.rft', {medium = '../../../etc/passwd'}); scincus.sweep(s, {{}}, {out = 'out/sw', quiet = true})",
+       "sweep set #1: contacts.rft.medium = '../../../etc/passwd': sandbox: refusing a path with '..'"},
+  };
+  for (const auto& c : cases) {
+    CommandResult r = sandboxed("local s = scincus.load('tiny.yaml')\n" + std::string(c.code) + "\n");
+    EXPECT_EQ(r.exit_code, 2) << c.code << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.code << "\n" << r.output;
+    EXPECT_FALSE(file_exists(dir + "/out/r/summary.json")) << c.code;
+  }
+  EXPECT_FALSE(file_exists("/tmp/pwned_cache"));
+}
+
 TEST_F(LuaSandbox, WallClockLimitStopsTheScript) {
   auto t0 = std::chrono::steady_clock::now();
   CommandResult r = sandboxed("local n = 0\nwhile true do n = n + 1 end\n", "--wall-limit 1");

@@ -39,7 +39,9 @@ using Value = std::variant<std::monostate, double, long long, bool, std::string,
 
 /// What a String parameter names on disk, so that a sandboxed script's scene
 /// can be checked before it runs (files only inside its folders, no programs).
-enum class PathUse { None, Read, Write, Program };
+/// Write: a path of its own (absolute or from the working directory);
+/// WriteInRun: a path inside the run's output directory.
+enum class PathUse { None, Read, Write, Program, WriteInRun };
 
 struct ParamDecl {
   std::string name;

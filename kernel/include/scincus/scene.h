@@ -64,6 +64,7 @@ struct ScenePath {
   std::string key;
   std::string value;
   PathUse use = PathUse::None;
+  bool is_default = false;  // the declaration's own default value
 };
 std::vector<ScenePath> scene_paths(const ResolvedScene& scene, const Registry& registry);
 

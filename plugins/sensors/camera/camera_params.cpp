@@ -78,7 +78,7 @@ std::vector<ParamDecl> camera_param_decls() {
       int_param("crf", 20, "x264 quality (lower is better, 18 to 28 is usual)").range(0, 51),
       string_param("ffmpeg", "ffmpeg", "the ffmpeg program (looked up on PATH)").path(PathUse::Program),
       string_param("folder", "", "output folder and video name in the run directory (default: the instance name)")
-          .path(PathUse::Write),
+          .path(PathUse::WriteInRun),
   };
 }
 
