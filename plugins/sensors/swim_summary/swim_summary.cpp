@@ -3,6 +3,7 @@
 // body lengths per cycle.
 #include <scincus/scincus.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace scincus::sensors {
@@ -37,10 +38,20 @@ class SwimSummary : public SensorPlugin {
     if (samples_.empty() || robot.segments.empty()) return;
     out.set("net_displacement_body_lengths", (robot_center_of_mass(world).x() - x0_) / robot.length_m);
     const GaitInfo& gait = world.gait();
-    CycleWindow window = measurement_window(gait, world.time_s());
+    // A window ending after the last sample reads the body where the run stopped.
+    const double t_end = world.time_s(), x_end = robot_center_of_mass(world).x();
+    auto x_at_or_end = [&](double t) {
+      const Sample& last = samples_.back();
+      if (t <= last.t_s || !(t_end > last.t_s)) return x_at(t);
+      const double w = std::min(1.0, (t - last.t_s) / (t_end - last.t_s));
+      return last.x_m + w * (x_end - last.x_m);
+    };
+    // A duration of whole cycles is rounded to whole steps: a run that ends
+    // within half a step of a cycle's end has covered that cycle.
+    CycleWindow window = measurement_window(gait, world.time_s() + 0.5 * world.dt_s());
     double vx = NAN, lambda = NAN, lift = NAN;
     if (window.cycles >= 1) {
-      vx = (x_at(window.end_s) - x_at(window.start_s)) / (window.end_s - window.start_s);
+      vx = (x_at_or_end(window.end_s) - x_at(window.start_s)) / (window.end_s - window.start_s);
       double sum_l = 0, sum_f = 0;
       int n = 0;
       for (const auto& s : samples_) {
