@@ -38,12 +38,12 @@ CommandResult run_script(const std::string& dir, const std::string& name, const 
 // checkpoint on a rigid floor, whose Bullet contact caches are not saved).
 const char* kCompareLua = R"LUA(
 local skip = {wall_s = true, particle_steps_per_s = true, bed_prep_wall_s = true, out = true}
-local function same(x, y, path, rel)
+local function same(x, y, path)
   if type(x) ~= type(y) then return false, path .. ": " .. type(x) .. " against " .. type(y) end
   if type(x) == "table" then
     for k, v in pairs(x) do
       if not skip[k] then
-        local ok, why = same(v, y[k], path .. "." .. tostring(k), rel)
+        local ok, why = same(v, y[k], path .. "." .. tostring(k))
         if not ok then return false, why end
       end
     end
@@ -53,18 +53,13 @@ local function same(x, y, path, rel)
     return true
   end
   if x == y or (x ~= x and y ~= y) then return true end
-  if rel and type(x) == "number" and math.abs(x - y) <= rel * math.max(math.abs(x), math.abs(y)) + 1e-12 then
-    return true
-  end
   return false, path .. ": " .. tostring(x) .. " against " .. tostring(y)
 end
-function compare(a, b, tolerant)
+-- Exact equality of two result tables, wall-clock figures aside.
+function compare(a, b)
   if #a ~= #b then return false, "lengths " .. #a .. " and " .. #b end
   for i = 1, #a do
-    local rel = tolerant and tolerant[i]
-    local x, y = a[i], b[i]
-    if rel then x, y = {summary = x.summary, status = x.status}, {summary = y.summary, status = y.status} end
-    local ok, why = same(x, y, "run " .. i, rel)
+    local ok, why = same(a[i], b[i], "run " .. i)
     if not ok then return false, why end
   end
   return true
@@ -230,12 +225,22 @@ print("NOWAIT", j.job_id, #j.submitted, j.runs)
 }
 
 TEST_F(SlurmSweep, KilledTasksAreResumedOrRerunByResubmission) {
-  const std::string scene = source_path("scenes/rigid_floor_isotropic.yaml");
-  // Run 1 is short; runs 2 and 3 run long enough (60 s simulated, seconds of
+  // A robot swimming in empty space: no rigid contacts, so a resumed run is
+  // bit-identical to an uninterrupted one (Bullet's contact manifolds are not
+  // checkpointed) and the tables must agree exactly.
+  const std::string scene = dir_ + "/free_swimmer.yaml";
+  write_text(scene,
+             "name: free_swimmer\n"
+             "params: {cycles: 5, frequency_hz: 0.5, A_over_lambda: 0.2}\n"
+             "world: {dt_s: 1.0e-3, duration_s: \"${cycles / frequency_hz}\", gravity_m_s2: [0, 0, 0]}\n"
+             "robot: {type: segmented, segments: 5, motion: fixed_depth}\n"
+             "gait: {type: traveling_wave, frequency_hz: \"${frequency_hz}\", A_over_lambda: \"${A_over_lambda}\"}\n"
+             "sensors: {com_tracker: {}, joint_torque: {}, swim_summary: {}}\n");
+  // Run 1 is short; runs 2 and 3 run long enough (120 s simulated, seconds of
   // wall time) to be killed mid-way.
   const std::string common = std::string(kCompareLua) + R"LUA(
 s = scincus.load(scincus.args[1])
-sets = {{cycles = 1}, {cycles = 30}, {cycles = 30, friction = 0.35}}
+sets = {{cycles = 1}, {cycles = 60}, {cycles = 60, A_over_lambda = 0.25}}
 slurm = {backend = "slurm", out = "sweep", cores = 1, time = "10", poll_s = 0.3, check = false}
 function show(rs)
   for i, r in ipairs(rs) do
@@ -294,15 +299,14 @@ slurm.check = true
 local a = scincus.sweep(s, sets, slurm)
 show(a)
 local b = scincus.sweep(s, sets, {out = "local", jobs = 2, threads = 1, quiet = true})
-print("EQUAL", compare(a, b, {[2] = 2e-2}))
-print("EXACT13", compare({a[1], a[3]}, {b[1], b[3]}))
+print("EQUAL", compare(a, b))
 )LUA",
                                "", scene);
   const double total_s = seconds_since(t0);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("2 of 3 runs submitted as Slurm job"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("(array 2-3)"), std::string::npos) << r.output;
-  for (const char* row : {"RUN 1 ok 0", "RUN 2 ok 0", "RUN 3 ok 0", "EQUAL\ttrue", "EXACT13\ttrue"})
+  for (const char* row : {"RUN 1 ok 0", "RUN 2 ok 0", "RUN 3 ok 0", "EQUAL\ttrue"})
     EXPECT_NE(r.output.find(row), std::string::npos) << row << "\n" << r.output;
   EXPECT_EQ(read_text(dir_ + "/sweep/run_001/summary.json"), run1_summary);  // not rerun
   const std::string log1 = read_text(dir_ + "/sweep/slurm/task_1.out");
