@@ -214,6 +214,15 @@ BodyHandle World::create_body(const BodyDesc& desc) {
   int group = desc.collides_with_rigid ? btBroadphaseProxy::DefaultFilter : 0;
   int mask = desc.collides_with_rigid ? btBroadphaseProxy::AllFilter : 0;
   w.dynamics->addRigidBody(rec.rb.get(), group, mask);
+  // Bodies of one group (the segments of one robot) never touch each other in
+  // Bullet: a chain's end discs overlap their neighbours by design, and the
+  // next-but-one's too once a segment is shorter than it is wide.
+  if (desc.group != 0)
+    for (auto& other : w.bodies)
+      if (other.desc.group == desc.group) {
+        rec.rb->setIgnoreCollisionCheck(other.rb.get(), true);
+        other.rb->setIgnoreCollisionCheck(rec.rb.get(), true);
+      }
   w.bodies.push_back(std::move(rec));
   return BodyHandle{static_cast<std::int32_t>(w.bodies.size() - 1)};
 }
