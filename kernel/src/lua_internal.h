@@ -59,6 +59,8 @@ Context& context(lua_State* L);
 // access allows; they return the path to use (canonical in a sandbox).
 std::string checked_path(lua_State* L, const std::string& path, Access access);
 bool path_is_under(const std::string& path, const std::string& root);
+/// Whether a sandbox lets a script read or write a canonical path.
+bool sandbox_allows(const Context& ctx, const std::string& canonical_path, Access access);
 std::string canonical_for_check(const std::string& path);
 void make_dirs(lua_State* L, const std::string& dir);  // mkdir -p, sandbox-checked
 /// A fresh temporary directory (under the output directory in a sandbox).
@@ -91,6 +93,18 @@ void open_plugin_api(lua_State* L, int module_index);
 bool uses_lua_plugin(const Context& ctx, const std::vector<std::pair<std::string, std::string>>& kinds_names);
 
 /// Kills sweep children (wall limit, watchdog).
+/// What a helper program did: exit code (-1: it did not start, spawn_error
+/// then holds errno), stdout and stderr apart (so `sbatch --parsable` gives the
+/// job id alone whatever it warns about).
+struct ProgramResult {
+  int exit_code = -1;
+  int spawn_error = 0;
+  std::string out, err;
+};
+/// Runs argv (argv[0] looked up on PATH unless it holds a '/') without a
+/// shell, stdin from /dev/null; registered as a child while it runs.
+ProgramResult run_program(const std::vector<std::string>& argv);
+
 void register_child(int pid);
 void unregister_child(int pid);
 void kill_children();

@@ -1,8 +1,5 @@
 // scincus.write_csv / read_csv / write_json / read_json / plot / fit_line /
 // mkdir / clock.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,7 +16,6 @@
 #include "json_text.h"
 #include "lua_internal.h"
 
-extern char** environ;
 
 namespace fs = std::filesystem;
 
@@ -354,54 +350,6 @@ PlotSeries read_series(lua_State* L, int t, const std::string& what, const std::
   return s;
 }
 
-struct ProcessResult {
-  int status = -1;
-  std::string output;
-  int spawn_error = 0;
-};
-
-// Runs a program found on PATH with argv, stdin from /dev/null, and stdout +
-// stderr captured.
-ProcessResult run_program(const std::vector<std::string>& argv) {
-  ProcessResult r;
-  int fds[2];
-  if (pipe(fds) != 0) {
-    r.spawn_error = errno;
-    return r;
-  }
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_adddup2(&fa, fds[1], 1);
-  posix_spawn_file_actions_adddup2(&fa, fds[1], 2);
-  posix_spawn_file_actions_addclose(&fa, fds[0]);
-  posix_spawn_file_actions_addclose(&fa, fds[1]);
-  std::vector<char*> cargv;
-  for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
-  cargv.push_back(nullptr);
-  pid_t pid = -1;
-  int rc = posix_spawnp(&pid, argv[0].c_str(), &fa, nullptr, cargv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  close(fds[1]);
-  if (rc != 0) {
-    close(fds[0]);
-    r.spawn_error = rc;
-    return r;
-  }
-  register_child(pid);
-  char buf[4096];
-  ssize_t k;
-  while ((k = read(fds[0], buf, sizeof buf)) > 0 || (k < 0 && errno == EINTR))
-    if (k > 0) r.output.append(buf, static_cast<size_t>(k));
-  close(fds[0]);
-  int st = 0;
-  while (waitpid(pid, &st, 0) < 0 && errno == EINTR) {
-  }
-  unregister_child(pid);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
-  return r;
-}
-
 std::string gnuplot_terminal(lua_State* L, std::string& scratch_dir) {
   static std::string cached;
   if (!cached.empty()) return cached;
@@ -410,11 +358,11 @@ std::string gnuplot_terminal(lua_State* L, std::string& scratch_dir) {
     std::ofstream f(probe);
     f << "set terminal pngcairo\n";
   }
-  ProcessResult r = run_program({"gnuplot", probe});
+  ProgramResult r = run_program({"gnuplot", probe});
   if (r.spawn_error == ENOENT)
     raise(L, 2, "plot: gnuplot was not found on PATH (install the Debian package gnuplot-nox)");
   if (r.spawn_error) raise(L, 1, std::string("plot: cannot start gnuplot: ") + std::strerror(r.spawn_error));
-  cached = r.status == 0 ? "pngcairo" : "png";
+  cached = r.exit_code == 0 ? "pngcairo" : "png";
   return cached;
 }
 
@@ -508,16 +456,17 @@ int l_plot(lua_State* L) {
   }
   std::error_code ec;
   fs::remove(out, ec);
-  ProcessResult r = run_program({"gnuplot", script});
+  ProgramResult r = run_program({"gnuplot", script});
   remove_tree(scratch);
   if (r.spawn_error == ENOENT)
     raise(L, 2, "plot: gnuplot was not found on PATH (install the Debian package gnuplot-nox)");
-  if (r.status != 0 || !fs::is_regular_file(out, ec) || fs::file_size(out, ec) == 0)
-    raise(L, 2, "plot: gnuplot could not write " + file + ":\n" + r.output);
-  if (!r.output.empty()) {
+  const std::string said = r.out + r.err;
+  if (r.exit_code != 0 || !fs::is_regular_file(out, ec) || fs::file_size(out, ec) == 0)
+    raise(L, 2, "plot: gnuplot could not write " + file + ":\n" + said);
+  if (!said.empty()) {
     // Warnings (an empty range, say) are worth seeing.
-    std::fprintf(stderr, "plot %s: gnuplot: %s", file.c_str(), r.output.c_str());
-    if (r.output.back() != '\n') std::fprintf(stderr, "\n");
+    std::fprintf(stderr, "plot %s: gnuplot: %s", file.c_str(), said.c_str());
+    if (said.back() != '\n') std::fprintf(stderr, "\n");
   }
   return 0;
 }

@@ -319,14 +319,9 @@ bool has_parent_component(const std::string& path) {
 void check_sandbox_paths(lua_State* L, const ResolvedScene& rs, const std::string& what) {
   Context& ctx = context(L);
   if (!ctx.sandbox) return;
-  auto inside = [&](const std::string& path, bool reading) {
+  auto inside = [&](const std::string& path, Access access) {
     const std::string canon = canonical_for_check(path);
-    if (canon.empty()) return false;
-    if (path_is_under(canon, ctx.out_dir)) return true;
-    if (reading)
-      for (const auto& root : ctx.read_roots)
-        if (path_is_under(canon, root)) return true;
-    return false;
+    return !canon.empty() && sandbox_allows(ctx, canon, access);
   };
   for (const ScenePath& p : scene_paths(rs, ctx.registry)) {
     const std::string where = what + p.key + " = '" + p.value + "': ";
@@ -336,13 +331,13 @@ void check_sandbox_paths(lua_State* L, const ResolvedScene& rs, const std::strin
         break;
       case PathUse::Read:
         // Relative names are looked up beside the scene and in the project.
-        if (fs::path(p.value).is_absolute() && !inside(p.value, true))
+        if (fs::path(p.value).is_absolute() && !inside(p.value, Access::Read))
           raise(L, 2, where + "sandbox: refusing to read outside the script's folders");
         else if (has_parent_component(p.value)) raise(L, 2, where + "sandbox: refusing a path with '..'");
         break;
       case PathUse::Write:
         if (has_parent_component(p.value)) raise(L, 2, where + "sandbox: refusing a path with '..'");
-        if (!inside(p.value, false))
+        if (!inside(p.value, Access::Write))
           raise(L, 2, where + "sandbox: refusing to write outside the output directory " + ctx.out_dir);
         break;
       case PathUse::WriteInRun:

@@ -16,10 +16,6 @@
 // directories (sacct needs an accounting database that small clusters lack),
 // and the Slurm state of a task that left no exit code from `squeue -t all`
 // or, when that has forgotten the job, sacct.
-#include <fcntl.h>
-#include <poll.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
@@ -41,7 +37,6 @@
 #include "lua_sweep.h"
 #include "scincus/error.h"
 
-extern char** environ;
 
 namespace fs = std::filesystem;
 
@@ -181,78 +176,6 @@ std::string find_on_path(const std::string& program) {
     if (access(candidate.c_str(), X_OK) == 0) return candidate;
   }
   return "";
-}
-
-struct ProgramResult {
-  int exit_code = -1;  // -1: could not start
-  std::string out, err;
-};
-
-// Runs argv (argv[0] a path) without a shell; stdout and stderr apart, so
-// `sbatch --parsable` gives the job id alone whatever it warns about.
-ProgramResult run_program(const std::vector<std::string>& argv) {
-  ProgramResult r;
-  int out_pipe[2], err_pipe[2];
-  if (pipe(out_pipe) != 0) {
-    r.err = std::strerror(errno);
-    return r;
-  }
-  if (pipe(err_pipe) != 0) {
-    r.err = std::strerror(errno);
-    close(out_pipe[0]);
-    close(out_pipe[1]);
-    return r;
-  }
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_adddup2(&fa, out_pipe[1], 1);
-  posix_spawn_file_actions_adddup2(&fa, err_pipe[1], 2);
-  for (int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) posix_spawn_file_actions_addclose(&fa, fd);
-  std::vector<char*> cargv;
-  for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
-  cargv.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0].c_str(), &fa, nullptr, cargv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  close(out_pipe[1]);
-  close(err_pipe[1]);
-  if (rc != 0) {
-    close(out_pipe[0]);
-    close(err_pipe[0]);
-    r.err = "cannot start " + argv[0] + ": " + std::strerror(rc);
-    return r;
-  }
-  register_child(pid);
-  pollfd fds[2] = {{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}};
-  std::string* sinks[2] = {&r.out, &r.err};
-  int open_count = 2;
-  char buf[4096];
-  while (open_count > 0) {
-    if (poll(fds, 2, -1) < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    for (int k = 0; k < 2; ++k) {
-      if (fds[k].fd < 0 || !(fds[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      const ssize_t n = read(fds[k].fd, buf, sizeof buf);
-      if (n > 0) {
-        sinks[k]->append(buf, static_cast<size_t>(n));
-      } else if (n == 0 || errno != EINTR) {
-        close(fds[k].fd);
-        fds[k].fd = -1;
-        --open_count;
-      }
-    }
-  }
-  for (auto& f : fds)
-    if (f.fd >= 0) close(f.fd);
-  int st = 0;
-  while (waitpid(pid, &st, 0) < 0 && errno == EINTR) {
-  }
-  unregister_child(pid);
-  r.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
-  return r;
 }
 
 std::string trimmed(std::string s) {

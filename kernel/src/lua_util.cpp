@@ -70,16 +70,21 @@ std::string canonical_for_check(const std::string& path) {
   return canon.lexically_normal().string();
 }
 
+bool sandbox_allows(const Context& ctx, const std::string& canon, Access access) {
+  if (path_is_under(canon, ctx.out_dir)) return true;
+  if (access == Access::Read)
+    for (const auto& root : ctx.read_roots)
+      if (path_is_under(canon, root)) return true;
+  return false;
+}
+
 std::string checked_path(lua_State* L, const std::string& path, Access access) {
   Context& ctx = context(L);
   if (path.empty()) raise(L, 2, "an empty file name");
   if (!ctx.sandbox) return path;
   std::string canon = canonical_for_check(path);
   if (canon.empty()) raise(L, 2, "sandbox: cannot resolve the path '" + path + "'");
-  if (path_is_under(canon, ctx.out_dir)) return canon;
-  if (access == Access::Read)
-    for (const auto& root : ctx.read_roots)
-      if (path_is_under(canon, root)) return canon;
+  if (sandbox_allows(ctx, canon, access)) return canon;
   if (access == Access::Write)
     raise(L, 2, "sandbox: refusing to write '" + path + "' (resolves to " + canon +
                     "): a sandboxed script may only write under its output directory " + ctx.out_dir);

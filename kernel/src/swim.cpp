@@ -76,14 +76,14 @@ Vec3 robot_center_of_mass(const World& world) {
   return mass > 0 ? Vec3(sum / mass) : Vec3::Zero();
 }
 
-CycleWindow measurement_window(const GaitInfo& gait, double duration_s) {
+CycleWindow measurement_window(const GaitInfo& gait, double duration_s, double step_s) {
   CycleWindow w;
   if (!gait.present || !(gait.frequency_hz > 0)) return w;
   const double period = 1.0 / gait.frequency_hz;
   // The start-up cycles are those the amplitude ramps over (at least one).
   const double startup_cycles = std::max(1.0, std::ceil(gait.ramp_cycles - 1e-9));
   w.start_s = gait.start_s + startup_cycles * period;
-  w.cycles = static_cast<int>(std::floor((duration_s - w.start_s) / period + 1e-9));
+  w.cycles = static_cast<int>(std::floor((duration_s + 0.5 * step_s - w.start_s) / period + 1e-9));
   if (w.cycles < 0) w.cycles = 0;
   w.end_s = w.start_s + w.cycles * period;
   return w;

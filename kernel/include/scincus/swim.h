@@ -39,6 +39,9 @@ struct CycleWindow {
   int cycles = 0;
   bool contains(double t_s) const { return t_s >= start_s - 1e-12 && t_s <= end_s + 1e-12; }
 };
-CycleWindow measurement_window(const GaitInfo& gait, double duration_s);
+/// `duration_s` is what the run covers; a run of whole steps of `step_s` that
+/// ends within half a step of a cycle's end has covered that cycle (a
+/// duration of whole cycles is rounded to whole steps).
+CycleWindow measurement_window(const GaitInfo& gait, double duration_s, double step_s = 0.0);
 
 }  // namespace scincus

@@ -34,7 +34,7 @@ class JointTorque : public SensorPlugin {
       max_err_ = std::max(max_err_, std::fabs(err));
       ++err_count_;
     }
-    CycleWindow window = measurement_window(world.gait(), world.settings().duration_s);
+    CycleWindow window = measurement_window(world.gait(), world.settings().duration_s, world.dt_s());
     bool in_window = window.cycles > 0 ? window.contains(t) : true;
     if (in_window) {
       for (size_t j = 0; j < joints.size(); ++j) {

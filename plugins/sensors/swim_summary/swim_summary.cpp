@@ -46,9 +46,7 @@ class SwimSummary : public SensorPlugin {
       const double w = std::min(1.0, (t - last.t_s) / (t_end - last.t_s));
       return last.x_m + w * (x_end - last.x_m);
     };
-    // A duration of whole cycles is rounded to whole steps: a run that ends
-    // within half a step of a cycle's end has covered that cycle.
-    CycleWindow window = measurement_window(gait, world.time_s() + 0.5 * world.dt_s());
+    CycleWindow window = measurement_window(gait, world.time_s(), world.dt_s());
     double vx = NAN, lambda = NAN, lift = NAN;
     if (window.cycles >= 1) {
       vx = (x_at_or_end(window.end_s) - x_at(window.start_s)) / (window.end_s - window.start_s);
