@@ -184,3 +184,30 @@ TEST(DemScenes, BedIsCachedAndRebuiltWhenCorrupted) {
   const CliRun e = run(file, "", dir, cache);
   EXPECT_NE(e.summary.find("\"bed_from_cache\": true"), std::string::npos) << e.summary;
 }
+
+TEST(DemScenes, BodyFrictionKeysTheBedOnlyWhenTheWallsUseIt) {
+  // A bed is poured without bodies: with particle-friction walls mu_bp cannot
+  // change it (the same packing to the last digit without the cache), so a
+  // mu_bp sweep reuses one bed; with `wall_friction: body` it is another bed.
+  const std::string dir = temp_dir("mubp"), cache = dir + "/cache";
+  const std::string file = dir + "/bed.yaml";
+  std::ofstream(file) << bed_scene(8, 5) << "    law: {type: hertz_coulomb, mu_pp: 0.08, mu_bp: 0.27}\n";
+  const CliRun a = run(file, "--set contacts.dem.cache=false", dir, cache);
+  const CliRun b = run(file, "--set contacts.dem.cache=false --set contacts.dem.law.mu_bp=0.6", dir, cache);
+  ASSERT_EQ(a.rc, 0) << a.out;
+  ASSERT_EQ(b.rc, 0) << b.out;
+  EXPECT_EQ(number(a.summary, "packing_fraction"), number(b.summary, "packing_fraction"));
+  EXPECT_EQ(number(a.summary, "particles"), number(b.summary, "particles"));
+
+  auto from_cache = [&](const std::string& args) {
+    const CliRun r = run(file, args, dir, cache);
+    EXPECT_EQ(r.rc, 0) << r.out;
+    return r.summary.find("\"bed_from_cache\": true") != std::string::npos;
+  };
+  EXPECT_FALSE(from_cache(""));
+  EXPECT_TRUE(from_cache("--set contacts.dem.law.mu_bp=0.6"));
+  EXPECT_FALSE(from_cache("--set contacts.dem.law.mu_pp=0.3"));  // mu_pp shapes the pour
+  EXPECT_FALSE(from_cache("--set contacts.dem.wall_friction=body"));
+  EXPECT_FALSE(from_cache("--set contacts.dem.wall_friction=body --set contacts.dem.law.mu_bp=0.6"));
+  EXPECT_TRUE(from_cache("--set contacts.dem.wall_friction=body --set contacts.dem.law.mu_bp=0.6"));
+}

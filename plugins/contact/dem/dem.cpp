@@ -250,7 +250,7 @@ class Dem : public ContactPlugin {
     s.settle_min_s = p_.real("settle_min_s");
     s.settle_max_s = p_.real("settle_max_s");
     s.relax_s = p_.real("relax_s");
-    s.law = engine_->law_description();
+    s.law = engine_->bed_law_description();
     s.threads = world.threads();
     const std::string key = dem::bed_key(s);
     const bool cache = p_.boolean("cache");

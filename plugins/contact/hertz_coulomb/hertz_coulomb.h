@@ -71,6 +71,12 @@ struct HertzCoulomb {
                   p.k, p.G_n, p.mu_pp, p.mu_bp, p.gamma_t_coef);
     return b;
   }
+  static std::string describe_without_bodies(const Params& p) {
+    char b[256];
+    std::snprintf(b, sizeof b, "hertz_coulomb k=%.17g G_n=%.17g mu_pp=%.17g gamma_t_coef=%.17g", p.k, p.G_n,
+                  p.mu_pp, p.gamma_t_coef);
+    return b;
+  }
 };
 
 }  // namespace scincus::dem

@@ -50,6 +50,12 @@ struct LinearSpring {
                   p.k_n, p.gamma_n, p.gamma_t, p.mu_pp, p.mu_bp);
     return b;
   }
+  static std::string describe_without_bodies(const Params& p) {
+    char b[256];
+    std::snprintf(b, sizeof b, "linear_spring k_n=%.17g gamma_n=%.17g gamma_t=%.17g mu_pp=%.17g", p.k_n, p.gamma_n,
+                  p.gamma_t, p.mu_pp);
+    return b;
+  }
 };
 
 }  // namespace scincus::dem

@@ -31,7 +31,7 @@ struct BedSpec {
   double settle_min_s = 0.3;
   double settle_max_s = 3.0;
   double relax_s = 0.02;           // after levelling
-  std::string law;                 // EngineBase::law_description()
+  std::string law;                 // EngineBase::bed_law_description()
   int threads = 1;                 // not part of the key (round-off only)
 };
 

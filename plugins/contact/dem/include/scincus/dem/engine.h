@@ -35,6 +35,8 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "scincus/error.h"
@@ -173,6 +175,17 @@ inline bool scalar_contact(const typename Law::Params& p, double delta, const do
   return true;
 }
 
+namespace detail {
+// A law may declare `static std::string describe_without_bodies(const Params&)`:
+// its description without the parameters of particle-body contacts.
+template <class Law, class = void>
+struct DescribesWithoutBodies : std::false_type {};
+template <class Law>
+struct DescribesWithoutBodies<
+    Law, std::void_t<decltype(Law::describe_without_bodies(std::declval<const typename Law::Params&>()))>>
+    : std::true_type {};
+}  // namespace detail
+
 template <class Law>
 class Engine final : public EngineBase {
  public:
@@ -185,6 +198,12 @@ class Engine final : public EngineBase {
 
   const char* law_name() const override { return Law::kName; }
   std::string law_description() const override { return Law::describe(p_); }
+  std::string bed_law_description() const override {
+    if constexpr (detail::DescribesWithoutBodies<Law>::value) {
+      if (!cfg_.wall_friction_body) return Law::describe_without_bodies(p_);
+    }
+    return Law::describe(p_);  // a law without the hook: every parameter keys the bed
+  }
   const Params& params() const { return p_; }
 
   void set_dt(double dt) override { cfg_.dt = dt; }

@@ -152,8 +152,12 @@ class EngineBase {
   /// mass m_eff, effective radius r_eff and approach speed v (s).
   virtual double contact_duration_s(double m_eff, double r_eff, double v) const = 0;
   virtual BedView view() const = 0;
-  /// Canonical text of the law and its parameters (cache key, logs).
+  /// Canonical text of the law and its parameters (logs).
   virtual std::string law_description() const = 0;
+  /// The part of law_description() that a bed preparation depends on (the
+  /// bed cache key): beds are poured without bodies, so a body-only
+  /// parameter such as mu_bp matters only when the walls use it.
+  virtual std::string bed_law_description() const = 0;
   /// Everything a resumed run needs to continue bit-identically at the same
   /// thread count: particles in memory order, the neighbour list's reference
   /// positions, time and counters. load_state rebuilds the list from those.
@@ -165,7 +169,7 @@ class EngineBase {
 /// plugin calls make_engine. Implement it with LawPluginT<Law> (engine.h).
 class LawPlugin : public PluginBase {
  public:
-  static constexpr int kAbi = 2;  // bump when EngineBase/BedView change
+  static constexpr int kAbi = 3;  // bump when EngineBase/BedView change
   virtual int abi() const { return kAbi; }
   virtual std::unique_ptr<EngineBase> make_engine(const EngineConfig& config) const = 0;
   virtual std::string description() const = 0;
