@@ -5,7 +5,7 @@
 #   bench/fuzz_all.sh [SECONDS] [TARGET...]      e.g. bench/fuzz_all.sh 60
 #
 # TARGET: fuzz_scene fuzz_expression fuzz_lua_sandbox fuzz_checkpoint
-# fuzz_bed_cache (default: all). Environment:
+# fuzz_bed_cache fuzz_dem_state (default: all). Environment:
 #   SCINCUS_FUZZ_BUILD  build folder (default build-fuzz; configured if needed)
 #   SCINCUS_FUZZ_OUT    where this run's logs and crashes go
 #                       (default <build>/fuzz-runs/<date>)
@@ -23,7 +23,7 @@ shift || true
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${SCINCUS_FUZZ_BUILD:-$root/build-fuzz}
 jobs=${SCINCUS_JOBS:-2}
-all_targets=(fuzz_scene fuzz_expression fuzz_lua_sandbox fuzz_checkpoint fuzz_bed_cache)
+all_targets=(fuzz_scene fuzz_expression fuzz_lua_sandbox fuzz_checkpoint fuzz_bed_cache fuzz_dem_state)
 if [ $# -gt 0 ]; then targets=("$@"); else targets=("${all_targets[@]}"); fi
 
 if [ "${SCINCUS_FUZZ_NO_BUILD:-0}" != 1 ]; then

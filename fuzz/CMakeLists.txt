@@ -39,7 +39,8 @@ foreach(dir ${SCINCUS_PLUGIN_DIRS})
   endif()
 endforeach()
 
-set(SCINCUS_FUZZ_TARGETS fuzz_scene fuzz_expression fuzz_lua_sandbox fuzz_checkpoint fuzz_bed_cache)
+set(SCINCUS_FUZZ_TARGETS fuzz_scene fuzz_expression fuzz_lua_sandbox fuzz_checkpoint fuzz_bed_cache
+    fuzz_dem_state)
 foreach(name ${SCINCUS_FUZZ_TARGETS})
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/plugins

@@ -29,6 +29,8 @@
 #include "../kernel/src/expression.h"
 #include "../kernel/src/lua_script.h"
 #include "../plugins/contact/dem/include/scincus/dem/bed.h"
+#include "../plugins/contact/dem/include/scincus/dem/engine.h"
+#include "../plugins/contact/hertz_coulomb/hertz_coulomb.h"
 #include "scincus/error.h"
 #include "scincus/registry.h"
 #include "scincus/scene.h"
@@ -318,6 +320,60 @@ inline void write_bed_seeds(const std::string& out_dir) {
   write_bytes(out_dir + "/file", std::string(1, '\0') + file);
   write_bytes(out_dir + "/body", std::string(1, '\1') + file.substr(0, file.size() - 8));
   std::filesystem::remove_all(dir);
+}
+
+// ---------------------------------------------------------------- DEM engine state
+
+/// The engine a DEM checkpoint is loaded into: the study's law in a 0.1 m box
+/// at the study's step, one thread (the state is law-independent).
+inline std::unique_ptr<dem::EngineBase> dem_state_engine() {
+  dem::EngineConfig c;
+  for (int k = 0; k < 3; ++k) c.container.hi[k] = 0.1;
+  return std::make_unique<dem::Engine<dem::HertzCoulomb>>(c, dem::HertzCoulomb::Params{});
+}
+
+/// The DEM engine's part of a checkpoint (EngineBase::load_state). What it
+/// accepts saves back to exactly the bytes it read, loads again, and steps
+/// with at most a clean fault (SimulationError).
+inline std::string dem_state_input(const std::string& input) {
+  auto engine = dem_state_engine();
+  StateReader in(input.data(), input.size(), "dem");
+  try {
+    engine->load_state(in);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  StateWriter saved;
+  engine->save_state(saved);
+  if (input.compare(0, saved.buffer().size(), saved.buffer()) != 0)
+    throw FuzzInvariant("an accepted DEM state saves back other bytes than it read");
+  auto again = dem_state_engine();
+  StateReader in_again(saved.buffer().data(), saved.buffer().size(), "dem");
+  try {
+    again->load_state(in_again);
+  } catch (const InputError& e) {
+    throw FuzzInvariant(std::string("a saved DEM state is refused: ") + e.what());
+  }
+  try {
+    engine->run(3);
+  } catch (const SimulationError&) {
+  }
+  return "";
+}
+
+/// Seeds: a few particles in the box, saved before and after some steps.
+inline void write_dem_state_seeds(const std::string& out_dir) {
+  auto engine = dem_state_engine();
+  dem::ParticleArrays p;
+  for (int i = 0; i < 6; ++i) p.push(0.02 + 0.006 * i, 0.05, 0.01 + 0.004 * (i % 2), 0.003, 0.1 * i, 0, 0);
+  engine->set_particles(p);
+  StateWriter before;
+  engine->save_state(before);
+  write_bytes(out_dir + "/fresh", before.buffer());
+  engine->run(50);
+  StateWriter after;
+  engine->save_state(after);
+  write_bytes(out_dir + "/stepped", after.buffer());
 }
 
 // ---------------------------------------------------------------- Lua sandbox

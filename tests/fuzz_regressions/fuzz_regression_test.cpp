@@ -159,6 +159,32 @@ TEST(FuzzRegressionScene, SetInsideAScalarIsAnInputError) {
   EXPECT_NE(why.find("'robot' is a value, not a mapping"), std::string::npos) << why;
 }
 
+// ---------------------------------------------------------------- DEM engine state
+
+TEST(FuzzRegressionDemState, ParticleFarOutsideTheGridStepsWithoutOverflow) {
+  // Positions ~1e43 m apart: the cell index was converted to an integer
+  // before it was clamped (undefined behaviour; UBSan stops on it). Now the
+  // grid places them and the state is refused for its particle order.
+  std::string why;
+  ASSERT_NO_THROW(why = scincus::fuzz::dem_state_input(input("dem_state_far_particle.bin")));
+  EXPECT_NE(why.find("particle order"), std::string::npos) << why;
+}
+
+TEST(FuzzRegressionDemState, TheEnginesOwnStatesAreAcceptedAndSaveBackTheSame) {
+  Scratch s;
+  scincus::fuzz::write_dem_state_seeds(s.dir);
+  for (const char* seed : {"fresh", "stepped"}) {
+    std::string why = "not run";
+    EXPECT_NO_THROW(why = scincus::fuzz::dem_state_input(scincus::fuzz::read_bytes(s.dir + "/" + seed))) << seed;
+    EXPECT_EQ(why, "") << seed;
+  }
+  // one byte short: refused cleanly
+  const std::string cut = scincus::fuzz::read_bytes(s.dir + "/stepped");
+  std::string why;
+  ASSERT_NO_THROW(why = scincus::fuzz::dem_state_input(cut.substr(0, cut.size() - 1)));
+  EXPECT_NE(why.find("corrupt"), std::string::npos) << why;
+}
+
 // ---------------------------------------------------------------- all saved inputs
 
 // Every saved input, whatever it was found in, goes through its target's
@@ -181,6 +207,8 @@ TEST(FuzzRegressionReplay, EverySavedInputGivesACleanResult) {
       EXPECT_NO_THROW(scincus::fuzz::bed_cache_input(bytes, s.dir));
     } else if (name.rfind("checkpoint_", 0) == 0) {
       EXPECT_NO_THROW(scincus::fuzz::checkpoint_input(bytes, s.dir));
+    } else if (name.rfind("dem_state_", 0) == 0) {
+      EXPECT_NO_THROW(scincus::fuzz::dem_state_input(bytes));
     } else if (name.rfind("scene_", 0) == 0) {
       EXPECT_NO_THROW(scincus::fuzz::scene_input(bytes, scincus::default_registry()));
     } else if (name.rfind("expression_", 0) == 0) {
@@ -192,7 +220,7 @@ TEST(FuzzRegressionReplay, EverySavedInputGivesACleanResult) {
       EXPECT_NO_THROW(code = scincus::fuzz::lua_input(bytes, s.dir, 20.0));
       EXPECT_EQ(code, 0);
     } else {
-      ADD_FAILURE() << "input of no known target (name it bed_cache_*, checkpoint_*, scene_*, expression_*, lua_*)";
+      ADD_FAILURE() << "input of no known target (name it bed_cache_*, checkpoint_*, dem_state_*, scene_*, expression_*, lua_*)";
     }
   }
 }

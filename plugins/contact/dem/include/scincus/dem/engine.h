@@ -515,8 +515,11 @@ class Engine final : public EngineBase {
   }
 
   int cell_coord(double v, int k) const {
-    const long c = static_cast<long>(std::floor((v - glo_[k]) * ginv_));
-    return static_cast<int>(std::clamp<long>(c, 0, gnc_[k] - 1));
+    // Clamped as a double: a particle far outside the grid (a corrupt
+    // checkpoint's, or NaN before the fault check) must not overflow the cast.
+    const double c = std::floor((v - glo_[k]) * ginv_);
+    if (!(c > 0)) return 0;
+    return static_cast<int>(std::min(c, static_cast<double>(gnc_[k] - 1)));
   }
   int cell_of_coords(const int c[3]) const {
     return (c[gax_[0]] * gnc_[gax_[1]] + c[gax_[1]]) * gnc_[gax_[2]] + c[gax_[2]];
