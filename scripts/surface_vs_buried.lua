@@ -58,11 +58,12 @@ local columns = {"medium", "bottom_depth_m", "top_depth_m", "forward_speed_m_s",
                  "body_lengths_per_cycle", "max_joint_torque_N_m", "status"}
 scincus.write_csv(o.out .. "/surface_vs_buried.csv", {columns = columns, rows = rows})
 local title = string.format(" (robot height %g mm)", 1000 * height) .. X.size_note(o, " (reduced scene)")
-X.plot{file = o.out .. "/surface_vs_buried.png", series = series_v,
+-- The key at the bottom: the media's curves lie high and low with a gap between.
+X.plot{file = o.out .. "/surface_vs_buried.png", series = series_v, key = "bottom center",
        title = "Speed against starting depth" .. title,
        xlabel = "starting depth of the robot's bottom below the surface (mm)",
        ylabel = "forward speed (body lengths per cycle)"}
-X.plot{file = o.out .. "/surface_vs_buried_eta.png", series = series_eta,
+X.plot{file = o.out .. "/surface_vs_buried_eta.png", series = series_eta, key = "bottom center",
        title = "Wave efficiency against starting depth" .. title,
        xlabel = "starting depth of the robot's bottom below the surface (mm)",
        ylabel = "wave efficiency eta = v_x / v_w (1)"}
