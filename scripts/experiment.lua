@@ -19,6 +19,8 @@ function M.split(text, sep)
   return out
 end
 
+-- A list of swept values, ascending: the tables and the plots' lines follow
+-- the swept quantity whatever order the command line gave.
 function M.numbers(text)
   local out = {}
   for _, piece in ipairs(M.split(text)) do
@@ -26,6 +28,7 @@ function M.numbers(text)
     if not v then error("not a number: '" .. piece .. "' in '" .. text .. "'", 0) end
     out[#out + 1] = v
   end
+  table.sort(out)
   return out
 end
 

@@ -101,9 +101,13 @@ TEST_F(LuaScripts, FrictionSweep) {
 }
 
 TEST_F(LuaScripts, SegmentsSweep) {
-  CommandResult r = run("segments_sweep", "--scenes standin.yaml --values 5,9 --set frequency_hz=2");
+  // given out of order: the table (and so the plot's line) follows N
+  CommandResult r = run("segments_sweep", "--scenes standin.yaml --values 9,5 --set frequency_hz=2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_outputs("segments_sweep", {"segments_sweep.png"}, "segments_sweep.csv", 2);
+  const std::string csv = read_text(dir + "/out/segments_sweep/segments_sweep.csv");
+  const auto second_line = csv.find('\n') + 1;
+  EXPECT_EQ(csv.compare(second_line, 2, "5,"), 0) << csv;
 }
 
 TEST_F(LuaScripts, Torques) {
