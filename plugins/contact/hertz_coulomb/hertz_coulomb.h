@@ -22,6 +22,17 @@
 //
 // Friction lever arm: r - delta/2 (the contact point is the middle of the
 // overlap), set by the engine for every law.
+//
+// `tangential: history` replaces the regularised friction with the standard
+// DEM alternative (Cundall-Strack, as Hertz-Mindlin codes): an elastic
+// tangential displacement xi per contact, F_t = -(k_t xi + gamma_th v_t),
+// capped at mu F_n (sliding at exactly mu F_n against the slip), with
+//   k_t      = kt_over_kn * 1.5 k sqrt(delta)   (1.5 k sqrt(delta) = dF_n/ddelta)
+//   gamma_th = sqrt(kt_over_kn) * G_n sqrt(delta)  (the normal damping ratio)
+// kt_over_kn = 2 (1 - nu) / (2 - nu) = 0.8235 for nu = 0.3 is Mindlin's
+// stiffness ratio (what LIGGGHTS' hertz/mindlin uses). This is not the
+// study's law (it has no tangential spring) but a different model of the same
+// Coulomb limit, kept for comparison with LAMMPS/LIGGGHTS/Chrono results.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -39,9 +50,20 @@ struct HertzCoulomb {
     double mu_pp = 0.08;         // particle-particle friction
     double mu_bp = 0.27;         // particle-body friction
     double gamma_t_coef = 50.0;  // kg m^-1/2 s^-1: gamma_t = gamma_t_coef sqrt(delta)
+    bool history = false;        // tangential: history (elastic xi per contact) instead of viscous
+    double kt_over_kn = 0.8235294117647058;  // history: k_t / (dF_n/ddelta), Mindlin at nu = 0.3
   };
 
   static double mu_pp(const Params& p) { return p.mu_pp; }
+  static bool history(const Params& p) { return p.history; }
+
+  /// History model: tangential stiffness (N/m) and damping (kg/s) at overlap
+  /// delta. Branch-free, evaluated in the SIMD loop.
+  static inline void tangential_spring(const Params& p, double delta, double& kt, double& gamma_th) {
+    const double sd = std::sqrt(delta);
+    kt = p.kt_over_kn * 1.5 * p.k * sd;
+    gamma_th = std::sqrt(p.kt_over_kn) * p.G_n * sd;
+  }
   static double mu_bp(const Params& p) { return p.mu_bp; }
 
   /// Normal force (before the clamp at 0) and tangential damping coefficient.
@@ -65,16 +87,27 @@ struct HertzCoulomb {
     return 2.9432574 * dmax / v;
   }
 
+  // The viscous law's text is unchanged from before the history model, so
+  // its bed cache keys stay valid; the history model's says so and names
+  // its stiffness ratio instead of gamma_t_coef (which it does not use).
   static std::string describe(const Params& p) {
     char b[256];
-    std::snprintf(b, sizeof b, "hertz_coulomb k=%.17g G_n=%.17g mu_pp=%.17g mu_bp=%.17g gamma_t_coef=%.17g",
-                  p.k, p.G_n, p.mu_pp, p.mu_bp, p.gamma_t_coef);
+    if (p.history)
+      std::snprintf(b, sizeof b, "hertz_coulomb k=%.17g G_n=%.17g mu_pp=%.17g mu_bp=%.17g tangential=history kt_over_kn=%.17g",
+                    p.k, p.G_n, p.mu_pp, p.mu_bp, p.kt_over_kn);
+    else
+      std::snprintf(b, sizeof b, "hertz_coulomb k=%.17g G_n=%.17g mu_pp=%.17g mu_bp=%.17g gamma_t_coef=%.17g",
+                    p.k, p.G_n, p.mu_pp, p.mu_bp, p.gamma_t_coef);
     return b;
   }
   static std::string describe_without_bodies(const Params& p) {
     char b[256];
-    std::snprintf(b, sizeof b, "hertz_coulomb k=%.17g G_n=%.17g mu_pp=%.17g gamma_t_coef=%.17g", p.k, p.G_n,
-                  p.mu_pp, p.gamma_t_coef);
+    if (p.history)
+      std::snprintf(b, sizeof b, "hertz_coulomb k=%.17g G_n=%.17g mu_pp=%.17g tangential=history kt_over_kn=%.17g",
+                    p.k, p.G_n, p.mu_pp, p.kt_over_kn);
+    else
+      std::snprintf(b, sizeof b, "hertz_coulomb k=%.17g G_n=%.17g mu_pp=%.17g gamma_t_coef=%.17g", p.k, p.G_n,
+                    p.mu_pp, p.gamma_t_coef);
     return b;
   }
 };

@@ -19,6 +19,13 @@ SCINCUS_PLUGIN_LIBRARY(hertz_coulomb) {
           real_param("gamma_t_coef", d.gamma_t_coef, "kg m^-1/2 s^-1",
                      "friction regularisation: F_t = -min(mu F_n, gamma_t_coef sqrt(delta) |v_t|) (10 G_n, as the peers)")
               .at_least(0),
+          choice_param("tangential", "viscous", {"viscous", "history"},
+                       "friction model: viscous = the regularised Coulomb law above (the study's); history = "
+                       "elastic tangential spring per contact capped at mu F_n (Cundall-Strack, as Hertz-Mindlin codes)"),
+          real_param("kt_over_kn", d.kt_over_kn, "1",
+                     "history: tangential stiffness over the normal contact stiffness 1.5 k sqrt(delta) "
+                     "(Mindlin's 2(1-nu)/(2-nu), nu = 0.3)")
+              .range(1e-3, 10),
       },
       [](const ParamSet& p) -> std::unique_ptr<PluginBase> {
         HertzCoulomb::Params q;
@@ -27,6 +34,8 @@ SCINCUS_PLUGIN_LIBRARY(hertz_coulomb) {
         q.mu_pp = p.real("mu_pp");
         q.mu_bp = p.real("mu_bp");
         q.gamma_t_coef = p.real("gamma_t_coef");
+        q.history = p.choice("tangential") == "history";
+        q.kt_over_kn = p.real("kt_over_kn");
         return std::make_unique<dem::LawPluginT<HertzCoulomb>>(q);
       }});
 }

@@ -23,6 +23,15 @@
 //  * Friction lever arm: the contact point is the middle of the overlap, at
 //    distance (r - delta/2) from each centre (as LAMMPS); with it, pair and
 //    body contacts conserve angular momentum exactly.
+//  * Contact history (laws with `tangential_spring`, when `Law::history(p)`):
+//    an elastic tangential displacement xi per contact (Cundall-Strack).
+//    Pair contacts keep xi beside the pair list; at a rebuild the touching
+//    pairs' xi are gathered by particle id (the smaller id first, xi as that
+//    particle's displacement relative to the other), counting-sorted by that
+//    id and looked up again for the new pairs, so xi survives re-sorting and
+//    is independent of the thread count. Wall contacts keep xi per particle
+//    and wall (in-plane components, permuted with the particles); body
+//    contacts per body, sorted by particle id.
 //
 // Compile with -O3 -fno-math-errno (g++ vectorises sqrt only then) and OpenMP.
 #include <omp.h>
@@ -153,6 +162,62 @@ inline void shape_aabb_half(const BodyState& b, const double m[9], double h[3]) 
 
 }  // namespace detail
 
+namespace detail {
+// A law that declares `tangential_spring` can run the history model.
+template <class Law, class = void>
+struct HasTangentialSpring : std::false_type {};
+template <class Law>
+struct HasTangentialSpring<Law, std::void_t<decltype(Law::tangential_spring(
+                                    std::declval<const typename Law::Params&>(), 0.0,
+                                    std::declval<double&>(), std::declval<double&>()))>> : std::true_type {};
+
+template <class Law>
+bool uses_history(const typename Law::Params& p) {
+  if constexpr (HasTangentialSpring<Law>::value) return Law::history(p);
+  return false;
+}
+}  // namespace detail
+
+/// One scalar contact with contact history (walls, bodies): xi (in/out) is
+/// the contact's tangential displacement, carried into the current tangent
+/// plane (its length kept), advanced by the slip over dt, and reset so the
+/// spring's force is mu F_n while sliding. Same conventions as scalar_contact.
+template <class Law>
+inline bool scalar_contact_history(const typename Law::Params& p, double delta, const double n[3],
+                                   const double lever[3], const double vrel[3], double reff, double meff,
+                                   double mu, double dt, double xi[3], double F[3], double T[3]) {
+  if (!(delta > 0)) {
+    xi[0] = xi[1] = xi[2] = 0;
+    return false;
+  }
+  const double vn_sep = vrel[0] * n[0] + vrel[1] * n[1] + vrel[2] * n[2];
+  double fn, unused_gt;
+  Law::normal(p, delta, -vn_sep, reff, meff, fn, unused_gt);
+  fn = fn > 0 ? fn : 0;
+  const double vt[3] = {vrel[0] - vn_sep * n[0], vrel[1] - vn_sep * n[1], vrel[2] - vn_sep * n[2]};
+  const double xn = xi[0] * n[0] + xi[1] * n[1] + xi[2] * n[2];
+  const double m0 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
+  for (int k = 0; k < 3; ++k) xi[k] -= xn * n[k];
+  const double m1 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
+  const double keep = m1 > 0 ? std::sqrt(m0 / m1) : 0.0;
+  for (int k = 0; k < 3; ++k) xi[k] = xi[k] * keep + dt * vt[k];
+  double kt, gth;
+  Law::tangential_spring(p, delta, kt, gth);
+  double ft[3] = {-(kt * xi[0] + gth * vt[0]), -(kt * xi[1] + gth * vt[1]), -(kt * xi[2] + gth * vt[2])};
+  const double ftm = std::sqrt(ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2]);
+  const double fc = mu * fn;
+  if (ftm > fc) {
+    const double s = fc / ftm;
+    for (int k = 0; k < 3; ++k) {
+      ft[k] *= s;
+      xi[k] = -(ft[k] + gth * vt[k]) / kt;
+    }
+  }
+  for (int k = 0; k < 3; ++k) F[k] = fn * n[k] + ft[k];
+  detail::cross(lever, F, T);
+  return true;
+}
+
 /// One scalar contact (walls, bodies): the law's force on the particle.
 /// n: unit normal pointing toward the particle; lever: contact point minus
 /// particle centre; vrel: velocity of the particle's contact point relative
@@ -192,9 +257,13 @@ class Engine final : public EngineBase {
   using Params = typename Law::Params;
   static constexpr int kBlock = 64;
 
-  Engine(const EngineConfig& config, const Params& params) : cfg_(config), p_(params) {
+  Engine(const EngineConfig& config, const Params& params)
+      : cfg_(config), p_(params), history_(detail::uses_history<Law>(params)) {
     set_threads(config.threads);
   }
+
+  /// True when contacts carry tangential history (the law's history model).
+  bool history() const { return history_; }
 
   const char* law_name() const override { return Law::kName; }
   std::string law_description() const override { return Law::describe(p_); }
@@ -216,6 +285,12 @@ class Engine final : public EngineBase {
   void set_container(const Container& c) override {
     cfg_.container = c;
     need_rebuild_ = true;
+    if (history_)
+      for (int s = 0; s < 6; ++s)
+        for (auto& v : wall_xi_[s]) {
+          if (!wall_on(s)) v.clear();
+          else if (static_cast<int>(v.size()) != n_) v.assign(n_, 0.0);
+        }
   }
   int count() const override { return n_; }
   double time_s() const override { return time_; }
@@ -232,6 +307,13 @@ class Engine final : public EngineBase {
     rmax_ = 0;
     for (int i = 0; i < n_; ++i) rmax_ = std::max(rmax_, r_[i]);
     x0_.assign(3 * static_cast<std::size_t>(n_), 0.0);
+    // A new particle set starts without contact history.
+    for (auto& l : lists_) { l.hx.clear(); l.hy.clear(); l.hz.clear(); }
+    for (auto& w : wall_xi_) for (auto& c : w) c.clear();
+    if (history_)
+      for (int s = 0; s < 6; ++s)
+        if (wall_on(s)) for (auto& c : wall_xi_[s]) c.assign(n_, 0.0);
+    carry_pending_ = false;
     tmp_.resize(n_);
     perm_.resize(n_);
     cellof_.resize(n_);
@@ -255,6 +337,11 @@ class Engine final : public EngineBase {
   void set_bodies(const std::vector<BodyState>& bodies) override {
     bodies_ = bodies;
     loads_.assign(bodies.size(), BodyLoad{});
+    // the same bodies move on (their contacts keep their history); another set starts afresh
+    if (body_xi_.size() != bodies.size()) {
+      body_xi_.assign(bodies.size(), {});
+      body_xi_next_.assign(bodies.size(), {});
+    }
   }
   const std::vector<BodyLoad>& body_loads() const override { return loads_; }
 
@@ -330,7 +417,12 @@ class Engine final : public EngineBase {
     for (const auto* a : {&x_, &y_, &z_, &r_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &x0_, &tmp_})
       b += a->capacity() * sizeof(double);
     b += (id_.capacity() + perm_.capacity() + cellof_.capacity() + cell_start_.capacity()) * 4;
-    for (const auto& l : lists_) b += (l.i.capacity() + l.j.capacity()) * 4;
+    for (const auto& l : lists_)
+      b += (l.i.capacity() + l.j.capacity()) * 4 + (l.hx.capacity() + l.hy.capacity() + l.hz.capacity()) * 8;
+    for (const auto& w : wall_xi_) for (const auto& c : w) b += c.capacity() * sizeof(double);
+    for (const auto& v : body_xi_) b += v.capacity() * sizeof(BodyContactXi);
+    for (const auto& v : body_xi_next_) b += v.capacity() * sizeof(BodyContactXi);
+    b += carry_.capacity() * sizeof(PairXi) * 2 + carry_start_.capacity() * 4;
     for (const auto& f : bufs_) b += f.f.capacity() * sizeof(double);
     return b;
   }
@@ -358,6 +450,7 @@ class Engine final : public EngineBase {
     out.value(need_rebuild_);
     for (const auto* a : {&x_, &y_, &z_, &r_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &x0_}) out.vector(*a);
     out.vector(id_);
+    if (history_) save_history(out);  // the viscous law's state format is unchanged
   }
 
   void load_state(StateReader& in) override {
@@ -393,11 +486,22 @@ class Engine final : public EngineBase {
     if (!need_rebuild) rebuild_list_at_reference();
     need_rebuild_ = need_rebuild;
     rebuilds_ = rebuilds;
+    if (history_) load_history(in, need_rebuild);
   }
 
  private:
   struct PairList {
     std::vector<std::int32_t> i, j;
+    std::vector<double> hx, hy, hz;  // history: xi of pair k (i's displacement relative to j); empty otherwise
+  };
+  // A touching pair's xi keyed by particle ids, a < b, xi of a relative to b.
+  struct PairXi {
+    std::int32_t a, b;
+    double xi[3];
+  };
+  struct BodyContactXi {
+    std::int32_t id;
+    double xi[3];
   };
   struct ForceBuffer {
     int lo = 0, hi = 0;           // particle range [lo, hi) covered
@@ -422,6 +526,10 @@ class Engine final : public EngineBase {
     need_rebuild_ = false;
     ++rebuilds_;
     const int n = n_;
+    if (history_) {
+      if (!carry_pending_) gather_pair_history();
+      carry_pending_ = false;
+    }
     // grid from the particles' extent (clamped so the cell count stays bounded)
     const double cell = std::max(2 * rmax_ + cfg_.skin, 1e-9);
     double lo[3], hi[3];
@@ -468,6 +576,12 @@ class Engine final : public EngineBase {
       for (int k = 0; k < n; ++k) tmp_[k] = src[perm_[k]];
       src.swap(tmp_);
     }
+    for (auto& w : wall_xi_)
+      for (auto& src : w) {
+        if (src.empty()) continue;
+        for (int k = 0; k < n; ++k) tmp_[k] = src[perm_[k]];
+        src.swap(tmp_);
+      }
     {
       std::vector<std::int32_t>& t = scratch_;
       t.resize(n);
@@ -488,6 +602,7 @@ class Engine final : public EngineBase {
     {
       const int t = omp_get_thread_num();
       build_pairs(t);
+      if (history_) apply_pair_history(t);
     }
     for (int t = 0; t < T; ++t) {
       ForceBuffer& b = bufs_[t];
@@ -512,6 +627,140 @@ class Engine final : public EngineBase {
     for (int k = 0; k < n_; ++k)
       if (perm_[k] != k) throw InputError("DEM checkpoint: particle order does not match its neighbour list (corrupt)");
     x_.swap(cx); y_.swap(cy); z_.swap(cz);
+  }
+
+  // ---- contact history ---------------------------------------------------
+  // Wall slots: 0 floor, 1 lid, 2/3 x = lo/hi, 4/5 y = lo/hi.
+  bool wall_on(int slot) const {
+    const Container& c = cfg_.container;
+    return slot == 0 ? c.floor : slot == 1 ? c.lid : slot < 4 ? c.side_x : c.side_y;
+  }
+
+  // carry_ := the touching pairs' xi from the lists in use (ids of the
+  // current memory order), counting-sorted by the smaller id.
+  void gather_pair_history() {
+    scratch_carry_.clear();
+    for (const auto& L : lists_) {
+      if (L.hx.size() != L.i.size()) continue;
+      for (std::size_t k = 0; k < L.i.size(); ++k) {
+        if (L.hx[k] == 0 && L.hy[k] == 0 && L.hz[k] == 0) continue;
+        const std::int32_t ia = id_[L.i[k]], ib = id_[L.j[k]];
+        if (ia < ib) scratch_carry_.push_back({ia, ib, {L.hx[k], L.hy[k], L.hz[k]}});
+        else scratch_carry_.push_back({ib, ia, {-L.hx[k], -L.hy[k], -L.hz[k]}});
+      }
+    }
+    index_pair_history();
+  }
+
+  // Counting sort of scratch_carry_ by `a` into carry_ / carry_start_.
+  void index_pair_history() {
+    std::int32_t max_id = -1;
+    for (int i = 0; i < n_; ++i) max_id = std::max(max_id, id_[i]);
+    for (const auto& e : scratch_carry_) max_id = std::max(max_id, e.a);
+    carry_start_.assign(static_cast<std::size_t>(max_id) + 2, 0);
+    for (const auto& e : scratch_carry_) ++carry_start_[e.a + 1];
+    for (std::size_t k = 1; k < carry_start_.size(); ++k) carry_start_[k] += carry_start_[k - 1];
+    carry_.resize(scratch_carry_.size());
+    scratch_.assign(carry_start_.begin(), carry_start_.end() - 1);
+    for (const auto& e : scratch_carry_) carry_[scratch_[e.a]++] = e;
+  }
+
+  // xi of thread t's new pairs from carry_ (zero for new contacts).
+  void apply_pair_history(int t) {
+    PairList& L = lists_[t];
+    const std::size_t np = L.i.size();
+    L.hx.assign(np, 0.0); L.hy.assign(np, 0.0); L.hz.assign(np, 0.0);
+    if (carry_.empty()) return;
+    const std::int32_t top = static_cast<std::int32_t>(carry_start_.size()) - 1;
+    for (std::size_t k = 0; k < np; ++k) {
+      const std::int32_t ii = id_[L.i[k]], ij = id_[L.j[k]];
+      const bool i_first = ii < ij;
+      const std::int32_t a = i_first ? ii : ij, b = i_first ? ij : ii;
+      if (a < 0 || a >= top) continue;
+      for (std::int32_t e = carry_start_[a]; e < carry_start_[a + 1]; ++e) {
+        if (carry_[e].b != b) continue;
+        const double sg = i_first ? 1.0 : -1.0;
+        L.hx[k] = sg * carry_[e].xi[0]; L.hy[k] = sg * carry_[e].xi[1]; L.hz[k] = sg * carry_[e].xi[2];
+        break;
+      }
+    }
+  }
+
+  void save_history(StateWriter& out) const {
+    std::vector<std::int32_t> ab;
+    std::vector<double> xi;
+    auto put = [&](std::int32_t a, std::int32_t b, double x, double y, double z) {
+      ab.push_back(a); ab.push_back(b); xi.push_back(x); xi.push_back(y); xi.push_back(z);
+    };
+    if (carry_pending_) {
+      for (const auto& e : carry_) put(e.a, e.b, e.xi[0], e.xi[1], e.xi[2]);
+    } else {
+      for (const auto& L : lists_) {
+        if (L.hx.size() != L.i.size()) continue;
+        for (std::size_t k = 0; k < L.i.size(); ++k) {
+          if (L.hx[k] == 0 && L.hy[k] == 0 && L.hz[k] == 0) continue;
+          const std::int32_t ia = id_[L.i[k]], ib = id_[L.j[k]];
+          if (ia < ib) put(ia, ib, L.hx[k], L.hy[k], L.hz[k]);
+          else put(ib, ia, -L.hx[k], -L.hy[k], -L.hz[k]);
+        }
+      }
+    }
+    out.vector(ab);
+    out.vector(xi);
+    for (const auto& w : wall_xi_) for (const auto& c : w) out.vector(c);
+    out.value<std::int32_t>(static_cast<std::int32_t>(body_xi_.size()));
+    for (const auto& v : body_xi_) {
+      std::vector<std::int32_t> ids;
+      std::vector<double> xs;
+      for (const auto& c : v) { ids.push_back(c.id); xs.insert(xs.end(), c.xi, c.xi + 3); }
+      out.vector(ids);
+      out.vector(xs);
+    }
+  }
+
+  void load_history(StateReader& in, bool need_rebuild) {
+    std::vector<std::int32_t> ab;
+    std::vector<double> xi;
+    in.vector(ab);
+    in.vector(xi);
+    const std::size_t ne = ab.size() / 2;
+    bool ok = ab.size() % 2 == 0 && xi.size() == 3 * ne;
+    for (std::size_t e = 0; ok && e < ne; ++e) ok = ab[2 * e] >= 0 && ab[2 * e] < ab[2 * e + 1];
+    for (double v : xi) ok = ok && std::isfinite(v);
+    std::vector<double> walls[6][2];
+    for (int s = 0; s < 6; ++s)
+      for (int c = 0; c < 2; ++c) {
+        in.vector(walls[s][c]);
+        ok = ok && walls[s][c].size() == wall_xi_[s][c].size();
+        for (double v : walls[s][c]) ok = ok && std::isfinite(v);
+      }
+    const auto nb = in.value<std::int32_t>();
+    ok = ok && nb >= 0 && nb <= (1 << 20);
+    std::vector<std::vector<BodyContactXi>> bodies(ok ? nb : 0);
+    for (auto& v : bodies) {
+      std::vector<std::int32_t> ids;
+      std::vector<double> xs;
+      in.vector(ids);
+      in.vector(xs);
+      ok = ok && xs.size() == 3 * ids.size();
+      for (std::size_t k = 0; ok && k < ids.size(); ++k) {
+        ok = ok && (k == 0 || ids[k - 1] < ids[k]) && std::isfinite(xs[3 * k] + xs[3 * k + 1] + xs[3 * k + 2]);
+        v.push_back({ids[k], {xs[3 * k], xs[3 * k + 1], xs[3 * k + 2]}});
+      }
+    }
+    if (!ok) throw InputError("DEM checkpoint: contact history inconsistent with the particles (corrupt)");
+    scratch_carry_.clear();
+    for (std::size_t e = 0; e < ne; ++e)
+      scratch_carry_.push_back({ab[2 * e], ab[2 * e + 1], {xi[3 * e], xi[3 * e + 1], xi[3 * e + 2]}});
+    index_pair_history();
+    if (need_rebuild) {
+      carry_pending_ = true;  // the next rebuild starts from these, as the saved run's would have
+    } else {
+      for (int t = 0; t < static_cast<int>(lists_.size()); ++t) apply_pair_history(t);
+    }
+    for (int s = 0; s < 6; ++s) for (int c = 0; c < 2; ++c) wall_xi_[s][c].swap(walls[s][c]);
+    body_xi_.swap(bodies);
+    body_xi_next_.assign(body_xi_.size(), {});
   }
 
   int cell_coord(double v, int k) const {
@@ -571,6 +820,7 @@ class Engine final : public EngineBase {
   }
 
   // ---- forces -----------------------------------------------------------
+  template <bool kHistory>
   void pair_forces(int t) {
     ForceBuffer& B = bufs_[t];
     std::fill(B.f.begin(), B.f.end(), 0.0);
@@ -586,6 +836,10 @@ class Engine final : public EngineBase {
     const double mu = Law::mu_pp(p_);
     const Params p = p_;
     const double rho43pi = cfg_.density * (4.0 / 3.0) * M_PI;
+    const double dt = cfg_.dt;
+    double* HX = kHistory ? L_hist(t, 0) : nullptr;
+    double* HY = kHistory ? L_hist(t, 1) : nullptr;
+    double* HZ = kHistory ? L_hist(t, 2) : nullptr;
 
     alignas(64) double gdx[kBlock], gdy[kBlock], gdz[kBlock], gvx[kBlock], gvy[kBlock], gvz[kBlock];
     alignas(64) double gri[kBlock], grj[kBlock], grwx[kBlock], grwy[kBlock], grwz[kBlock];
@@ -637,10 +891,37 @@ class Engine final : public EngineBase {
         fn = (touch && fn > 0) ? fn : 0.0;
         gt = touch ? gt : 0.0;
         const double vtx = vrx - vsep * nx, vty = vry - vsep * ny, vtz = vrz - vsep * nz;
-        const double vt = std::sqrt(vtx * vtx + vty * vty + vtz * vtz);
-        const double ft = std::min(mu * fn, gt * vt);
-        const double sc = ft / std::max(vt, 1e-300);
-        const double Ftx = -sc * vtx, Fty = -sc * vty, Ftz = -sc * vtz;
+        double Ftx, Fty, Ftz;
+        if constexpr (kHistory) {
+          // xi into the current tangent plane (length kept), advanced by the slip
+          double xix = HX[s + b], xiy = HY[s + b], xiz = HZ[s + b];
+          const double xn = xix * nx + xiy * ny + xiz * nz;
+          const double m0 = xix * xix + xiy * xiy + xiz * xiz;
+          xix -= xn * nx; xiy -= xn * ny; xiz -= xn * nz;
+          const double m1 = xix * xix + xiy * xiy + xiz * xiz;
+          const double keep = m1 > 0 ? std::sqrt(m0 / (m1 > 0 ? m1 : 1.0)) : 0.0;
+          xix = xix * keep + dt * vtx; xiy = xiy * keep + dt * vty; xiz = xiz * keep + dt * vtz;
+          double kt, gth;
+          Law::tangential_spring(p, d, kt, gth);
+          double fx_ = -(kt * xix + gth * vtx), fy_ = -(kt * xiy + gth * vty), fz_ = -(kt * xiz + gth * vtz);
+          const double ftm = std::sqrt(fx_ * fx_ + fy_ * fy_ + fz_ * fz_);
+          const double fc = mu * fn;
+          const bool slide = ftm > fc;
+          const double cap = slide ? fc / ftm : 1.0;
+          fx_ *= cap; fy_ *= cap; fz_ *= cap;
+          const double ikt = touch ? 1.0 / kt : 0.0;
+          // sliding: the spring stretched so that it gives exactly the capped force
+          xix = slide ? -(fx_ + gth * vtx) * ikt : xix;
+          xiy = slide ? -(fy_ + gth * vty) * ikt : xiy;
+          xiz = slide ? -(fz_ + gth * vtz) * ikt : xiz;
+          HX[s + b] = touch ? xix : 0.0; HY[s + b] = touch ? xiy : 0.0; HZ[s + b] = touch ? xiz : 0.0;
+          Ftx = touch ? fx_ : 0.0; Fty = touch ? fy_ : 0.0; Ftz = touch ? fz_ : 0.0;
+        } else {
+          const double vt = std::sqrt(vtx * vtx + vty * vty + vtz * vtz);
+          const double ft = std::min(mu * fn, gt * vt);
+          const double sc = ft / std::max(vt, 1e-300);
+          Ftx = -sc * vtx; Fty = -sc * vty; Ftz = -sc * vtz;
+        }
         oFx[b] = fn * nx + Ftx; oFy[b] = fn * ny + Fty; oFz[b] = fn * nz + Ftz;
         // G = n x Ft; torque_i = -(ri - d/2) G, torque_j = -(rj - d/2) G
         const double Gx = ny * Ftz - nz * Fty, Gy = nz * Ftx - nx * Ftz, Gz = nx * Fty - ny * Ftx;
@@ -712,7 +993,21 @@ class Engine final : public EngineBase {
                                     vz_[i] + vp[2] - b.v[2] - vb[2]};
             const double mp = sphere_mass(cfg_.density, r_[i]);
             double F[3], T[3];
-            if (!scalar_contact<Law>(p_, delta, n, lever, vrel, r_[i], mp, mu, F, T)) continue;
+            if constexpr (detail::HasTangentialSpring<Law>::value) {
+              if (history_) {
+                BodyContactXi c{id_[i], {0, 0, 0}};
+                const auto& prev = body_xi_[bi];
+                const auto it = std::lower_bound(prev.begin(), prev.end(), c.id,
+                                                 [](const BodyContactXi& e, std::int32_t id) { return e.id < id; });
+                if (it != prev.end() && it->id == c.id) for (int k = 0; k < 3; ++k) c.xi[k] = it->xi[k];
+                scalar_contact_history<Law>(p_, delta, n, lever, vrel, r_[i], mp, mu, cfg_.dt, c.xi, F, T);
+                body_xi_next_[bi].push_back(c);
+              } else if (!scalar_contact<Law>(p_, delta, n, lever, vrel, r_[i], mp, mu, F, T)) {
+                continue;
+              }
+            } else {
+              if (!scalar_contact<Law>(p_, delta, n, lever, vrel, r_[i], mp, mu, F, T)) continue;
+            }
             add_to_owner(i, F, T);
             const double Fb[3] = {-F[0], -F[1], -F[2]};
             double Tb[3];
@@ -721,7 +1016,20 @@ class Engine final : public EngineBase {
             ++load.contacts;
           }
         }
+      if (history_) {
+        auto& next = body_xi_next_[bi];
+        std::sort(next.begin(), next.end(), [](const BodyContactXi& a, const BodyContactXi& b) { return a.id < b.id; });
+        body_xi_[bi].swap(next);
+        next.clear();
+      }
     }
+  }
+
+  double* L_hist(int t, int c) {
+    PairList& L = lists_[t];
+    std::vector<double>& h = c == 0 ? L.hx : c == 1 ? L.hy : L.hz;
+    if (h.size() != L.i.size()) h.assign(L.i.size(), 0.0);
+    return h.data();
   }
 
   void add_to_owner(int i, const double F[3], const double T[3]) {
@@ -734,10 +1042,17 @@ class Engine final : public EngineBase {
   }
 
   // Wall contact of particle i with the plane whose inward normal is +-axis.
-  inline void wall(int i, int axis, double sign, double plane, double mu, double F[3], double T[3]) const {
+  // slot: the wall's history slot (wall_on); its xi has the two in-plane
+  // components (axis + 1, axis + 2).
+  inline void wall(int i, int axis, double sign, double plane, double mu, int slot, double F[3], double T[3]) {
     const double pos[3] = {x_[i], y_[i], z_[i]};
     const double r = r_[i];
     const double delta = r - sign * (pos[axis] - plane);
+    const int c1 = (axis + 1) % 3, c2 = (axis + 2) % 3;
+    if (history_ && !(delta > 0)) {
+      wall_xi_[slot][0][i] = 0;
+      wall_xi_[slot][1][i] = 0;
+    }
     if (!(delta > 0)) return;
     double n[3] = {0, 0, 0};
     n[axis] = sign;
@@ -748,6 +1063,19 @@ class Engine final : public EngineBase {
     detail::cross(w, lever, vr);
     const double vrel[3] = {vx_[i] + vr[0], vy_[i] + vr[1], vz_[i] + vr[2]};
     double f[3], t[3];
+    if constexpr (detail::HasTangentialSpring<Law>::value) {
+      if (history_) {
+        double xi[3] = {0, 0, 0};
+        xi[c1] = wall_xi_[slot][0][i];
+        xi[c2] = wall_xi_[slot][1][i];
+        scalar_contact_history<Law>(p_, delta, n, lever, vrel, r, sphere_mass(cfg_.density, r), mu, cfg_.dt, xi, f,
+                                    t);
+        wall_xi_[slot][0][i] = xi[c1];
+        wall_xi_[slot][1][i] = xi[c2];
+        for (int k = 0; k < 3; ++k) { F[k] += f[k]; T[k] += t[k]; }
+        return;
+      }
+    }
     if (scalar_contact<Law>(p_, delta, n, lever, vrel, r, sphere_mass(cfg_.density, r), mu, f, t))
       for (int k = 0; k < 3; ++k) { F[k] += f[k]; T[k] += t[k]; }
   }
@@ -762,7 +1090,12 @@ class Engine final : public EngineBase {
 #pragma omp parallel num_threads(T)
     {
       const int t = omp_get_thread_num();
-      pair_forces(t);
+      if constexpr (detail::HasTangentialSpring<Law>::value) {
+        if (history_) pair_forces<true>(t);
+        else pair_forces<false>(t);
+      } else {
+        pair_forces<false>(t);
+      }
 #pragma omp barrier
       if (has_bodies) {
 #pragma omp single
@@ -803,10 +1136,10 @@ class Engine final : public EngineBase {
         Tq[0] += B.comp(3)[k]; Tq[1] += B.comp(4)[k]; Tq[2] += B.comp(5)[k];
       }
       const double r = r_[i];
-      if (c.floor) wall(i, 2, 1.0, c.lo[2], muw, F, Tq);
-      if (c.lid) wall(i, 2, -1.0, c.hi[2], muw, F, Tq);
-      if (c.side_x) { wall(i, 0, 1.0, c.lo[0], muw, F, Tq); wall(i, 0, -1.0, c.hi[0], muw, F, Tq); }
-      if (c.side_y) { wall(i, 1, 1.0, c.lo[1], muw, F, Tq); wall(i, 1, -1.0, c.hi[1], muw, F, Tq); }
+      if (c.floor) wall(i, 2, 1.0, c.lo[2], muw, 0, F, Tq);
+      if (c.lid) wall(i, 2, -1.0, c.hi[2], muw, 1, F, Tq);
+      if (c.side_x) { wall(i, 0, 1.0, c.lo[0], muw, 2, F, Tq); wall(i, 0, -1.0, c.hi[0], muw, 3, F, Tq); }
+      if (c.side_y) { wall(i, 1, 1.0, c.lo[1], muw, 4, F, Tq); wall(i, 1, -1.0, c.hi[1], muw, 5, F, Tq); }
       const double mass = rho43pi * r * r * r;
       const double im = 1.0 / mass;
       const double iI = 2.5 * im / (r * r);
@@ -854,6 +1187,13 @@ class Engine final : public EngineBase {
 
   EngineConfig cfg_;
   Params p_;
+  bool history_ = false;
+  // contact history (empty unless history_)
+  std::vector<double> wall_xi_[6][2];  // [slot][in-plane component][particle, memory order]
+  std::vector<std::vector<BodyContactXi>> body_xi_, body_xi_next_;  // per body, sorted by id
+  std::vector<PairXi> carry_, scratch_carry_;  // touching pairs' xi between a list and the next
+  std::vector<std::int32_t> carry_start_;      // carry_ index by the smaller id
+  bool carry_pending_ = false;                 // carry_ loaded from a checkpoint for the next rebuild
   int nthreads_ = 1;
   int n_ = 0;
   double rmax_ = 0;
