@@ -59,6 +59,8 @@ endif()
 option(SCINCUS_FUZZ "Build the libFuzzer targets under fuzz/ (needs clang)" OFF)
 if(SCINCUS_FUZZ AND EXISTS ${CMAKE_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
+elseif(SCINCUS_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/fuzz/replay.cmake)
+  include(fuzz/replay.cmake)  # the same targets, compiled (not fuzzed) in every test build
 endif()
 
 # The SDK package for out-of-tree plugins: find_package(Scincus).

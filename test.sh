@@ -8,13 +8,19 @@ set -euo pipefail
 cd "$(dirname "$0")"
 jobs="$(nproc 2>/dev/null || echo 2)"
 ./setup.sh --no-demo --build build
-(cd build && ctest --output-on-failure -j "$jobs" --timeout 600)
+# the fuzz targets are compiled (not fuzzed) so that they cannot rot unseen
+cmake --build build -j "$jobs" --target fuzz_replay
+# tests prepare their beds in build/test_cache (tests/test_util.h), afresh each time
+rm -rf build/test_cache
+# --no-tests=error: a label or filter that selects nothing is a failure, not a pass
+(cd build && ctest --output-on-failure --no-tests=error -j "$jobs" --timeout 600)
 
 if [ "${SCINCUS_SANITIZER_TESTS:-1}" != 0 ]; then
   echo "== sanitizer build (ASan + UBSan): the fast tests =="
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCINCUS_SANITIZE=ON > /dev/null
   cmake --build build-asan -j "$jobs" --target fast_tests
   cd build-asan
+  rm -rf test_cache
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --output-on-failure -j "$jobs" --timeout 900 -L fast
+    ctest --output-on-failure --no-tests=error -j "$jobs" --timeout 900 -L fast
 fi

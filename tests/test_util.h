@@ -15,6 +15,14 @@
 
 namespace scincus::test {
 
+// Beds prepared by a test go to the build tree's own cache, never the user's
+// (~/.cache/scincus): a result must not depend on what other runs left there.
+// test.sh empties it before the suite; a test may still set its own.
+inline const bool kTestCacheDirIsSet = [] {
+  setenv("SCINCUS_CACHE_DIR", SCINCUS_BINARY_DIR "/test_cache", 0);
+  return true;
+}();
+
 inline std::string make_temp_dir(const std::string& tag) {
   std::string pattern = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/scincus_" + tag + "_XXXXXX";
   std::vector<char> buf(pattern.begin(), pattern.end());
