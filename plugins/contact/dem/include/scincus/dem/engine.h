@@ -975,7 +975,7 @@ class Engine final : public EngineBase {
                                   m[1] * rel[0] + m[4] * rel[1] + m[7] * rel[2],
                                   m[2] * rel[0] + m[5] * rel[1] + m[8] * rel[2]};
             double nl[3];
-            const double dist = detail::shape_distance(b, pl, nl);
+            const double dist = detail::shape_distance(b, pl, nl) + b.inset;
             const double delta = r_[i] - dist;
             if (!(delta > 0)) continue;
             const double n[3] = {m[0] * nl[0] + m[1] * nl[1] + m[2] * nl[2],

@@ -65,6 +65,9 @@ struct BodyState {
   double q[4] = {1, 0, 0, 0};    // orientation quaternion w, x, y, z (body -> world)
   double v[3] = {0, 0, 0};       // linear velocity of the centre of mass
   double w[3] = {0, 0, 0};       // angular velocity, world frame
+  // m: the surface offset inward (signed distance + inset), so a body can
+  // grow to its size among the particles (the dem plugin's `insertion: grow`)
+  double inset = 0;
 };
 
 /// What the bed did to one body during `run`: force and torque about the
@@ -169,7 +172,7 @@ class EngineBase {
 /// plugin calls make_engine. Implement it with LawPluginT<Law> (engine.h).
 class LawPlugin : public PluginBase {
  public:
-  static constexpr int kAbi = 3;  // bump when EngineBase/BedView change
+  static constexpr int kAbi = 4;  // bump when EngineBase/BedView/BodyState change
   virtual int abi() const { return kAbi; }
   virtual std::unique_ptr<EngineBase> make_engine(const EngineConfig& config) const = 0;
   virtual std::string description() const = 0;
