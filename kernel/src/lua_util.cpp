@@ -368,11 +368,17 @@ void push_summary(lua_State* L, const Summary& summary) {
     else if (const long long* i = std::get_if<long long>(&e)) lua_pushinteger(L, *i);
     else if (const bool* b = std::get_if<bool>(&e)) lua_pushboolean(L, *b);
     else if (const std::string* s = std::get_if<std::string>(&e)) lua_pushlstring(L, s->data(), s->size());
-    else {
-      const auto& v = std::get<std::vector<double>>(e);
-      lua_createtable(L, static_cast<int>(v.size()), 0);
-      for (size_t k = 0; k < v.size(); ++k) {
-        lua_pushnumber(L, v[k]);
+    else if (const auto* v = std::get_if<std::vector<double>>(&e)) {
+      lua_createtable(L, static_cast<int>(v->size()), 0);
+      for (size_t k = 0; k < v->size(); ++k) {
+        lua_pushnumber(L, (*v)[k]);
+        lua_seti(L, -2, static_cast<lua_Integer>(k + 1));
+      }
+    } else {
+      const auto& t = std::get<std::vector<std::string>>(e);
+      lua_createtable(L, static_cast<int>(t.size()), 0);
+      for (size_t k = 0; k < t.size(); ++k) {
+        lua_pushlstring(L, t[k].data(), t[k].size());
         lua_seti(L, -2, static_cast<lua_Integer>(k + 1));
       }
     }

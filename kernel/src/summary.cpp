@@ -22,6 +22,18 @@ void Summary::set(const std::string& key, long long value) { put(key, value); }
 void Summary::set(const std::string& key, bool value) { put(key, value); }
 void Summary::set(const std::string& key, const std::string& value) { put(key, value); }
 void Summary::set(const std::string& key, const std::vector<double>& values) { put(key, values); }
+void Summary::set(const std::string& key, const std::vector<std::string>& values) { put(key, values); }
+
+void Summary::add_warning(const std::string& text) {
+  for (auto& kv : entries_) {
+    if (kv.first != "warnings") continue;
+    if (auto* list = std::get_if<std::vector<std::string>>(&kv.second)) {
+      list->push_back(text);
+      return;
+    }
+  }
+  put("warnings", std::vector<std::string>{text});
+}
 
 const Summary::Entry* Summary::find(const std::string& key) const {
   for (const auto& kv : entries_)
@@ -78,6 +90,10 @@ std::string Summary::to_json() const {
     else if (auto l = std::get_if<std::vector<double>>(&entry)) {
       out += "[";
       for (size_t j = 0; j < l->size(); ++j) out += (j ? ", " : "") + json_number_text((*l)[j]);
+      out += "]";
+    } else if (auto t = std::get_if<std::vector<std::string>>(&entry)) {
+      out += "[";
+      for (size_t j = 0; j < t->size(); ++j) out += (j ? ", " : "") + json_quote((*t)[j]);
       out += "]";
     }
     out += i + 1 < entries_.size() ? ",\n" : "\n";

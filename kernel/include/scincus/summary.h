@@ -9,7 +9,7 @@ namespace scincus {
 
 class Summary {
  public:
-  using Entry = std::variant<double, long long, bool, std::string, std::vector<double>>;
+  using Entry = std::variant<double, long long, bool, std::string, std::vector<double>, std::vector<std::string>>;
 
   void set(const std::string& key, double value);
   void set(const std::string& key, long long value);
@@ -18,6 +18,10 @@ class Summary {
   void set(const std::string& key, const std::string& value);
   void set(const std::string& key, const char* value) { set(key, std::string(value)); }
   void set(const std::string& key, const std::vector<double>& values);
+  void set(const std::string& key, const std::vector<std::string>& values);
+  /// Appends a line to the "warnings" list (created on first use): what a
+  /// reader of summary.json must know before trusting the numbers.
+  void add_warning(const std::string& text);
 
   bool has(const std::string& key) const;
   const Entry* find(const std::string& key) const;
