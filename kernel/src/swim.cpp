@@ -1,6 +1,7 @@
 #include "scincus/swim.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 namespace scincus {
@@ -87,6 +88,146 @@ CycleWindow measurement_window(const GaitInfo& gait, double duration_s, double s
   if (w.cycles < 0) w.cycles = 0;
   w.end_s = w.start_s + w.cycles * period;
   return w;
+}
+
+void HarmonicFit::add(double phase_rad, double value) {
+  if (n == 0) shift = value;
+  const double v = value - shift, si = std::sin(phase_rad), co = std::cos(phase_rad);
+  ++n;
+  s += si;
+  c += co;
+  ss += si * si;
+  cc += co * co;
+  sc += si * co;
+  y += v;
+  ys += v * si;
+  yc += v * co;
+  yy += v * v;
+}
+
+HarmonicFit::Result HarmonicFit::solve() const {
+  Result r;
+  r.samples = n;
+  if (n < 3) return r;
+  Eigen::Matrix3d m;
+  m << static_cast<double>(n), s, c, s, ss, sc, c, sc, cc;
+  const Eigen::Vector3d rhs(y, ys, yc);
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Vector3d sv = svd.singularValues();
+  if (!(sv[2] > 1e-10 * sv[0])) return r;  // all samples at (nearly) one phase
+  const Eigen::Vector3d coef = svd.solve(rhs);
+  r.mean = coef[0] + shift;
+  r.amplitude = std::hypot(coef[1], coef[2]);
+  // Residual sum of squares of a least-squares fit: sum y^2 - coef . (X^T y).
+  const double rss = std::max(0.0, yy - coef.dot(rhs));
+  r.residual_rms = std::sqrt(rss / static_cast<double>(n));
+  return r;
+}
+
+MeanAndError mean_and_standard_error(const std::vector<double>& values) {
+  MeanAndError r;
+  const size_t n = values.size();
+  if (n == 0) return r;
+  double sum = 0;
+  for (double v : values) sum += v;
+  r.mean = sum / static_cast<double>(n);
+  if (n < 2) return r;
+  double sq = 0;
+  for (double v : values) sq += (v - r.mean) * (v - r.mean);
+  r.se = std::sqrt(sq / static_cast<double>(n - 1) / static_cast<double>(n));
+  return r;
+}
+
+double shape_min_along(const Shape& shape, const Pose& pose, const Vec3& direction) {
+  const Vec3 d = direction.normalized();
+  const Eigen::Matrix3d rot = pose.orientation.toRotationMatrix();
+  const Vec3 ex = rot.col(0), ey = rot.col(1), ez = rot.col(2);
+  const double centre = pose.position_m.dot(d);
+  switch (shape.kind) {
+    case ShapeKind::Sphere:
+      return centre - shape.radius_m;
+    case ShapeKind::Box:
+      return centre - shape.half_extents_m.x() * std::fabs(ex.dot(d)) -
+             shape.half_extents_m.y() * std::fabs(ey.dot(d)) - shape.half_extents_m.z() * std::fabs(ez.dot(d));
+    case ShapeKind::SegmentPrism: {
+      // Four circles of radius w/2 in planes normal to the body's z, at
+      // +-length/2 along its x and +-height/2 along its z; a circle's lowest
+      // point along d lies r * |d projected on its plane| below its centre.
+      const double dz = ez.dot(d);
+      return centre - 0.5 * shape.length_m * std::fabs(ex.dot(d)) - 0.5 * shape.height_m * std::fabs(dz) -
+             0.5 * shape.width_m * std::sqrt(std::max(0.0, 1.0 - dz * dz));
+    }
+  }
+  return centre;
+}
+
+double WallClearance::min_m() const { return gap_m[closest()]; }
+
+int WallClearance::closest() const {
+  int best = 0;
+  for (int k = 1; k < kWalls; ++k)
+    if (gap_m[k] < gap_m[best]) best = k;
+  return best;
+}
+
+const char* WallClearance::name(int wall) {
+  static const char* names[kWalls] = {"x_min", "x_max", "y_min", "y_max", "floor"};
+  return wall >= 0 && wall < kWalls ? names[wall] : "?";
+}
+
+WallClearance wall_clearance(const ContainerWalls& walls, const Shape& shape, const Pose& pose) {
+  WallClearance w;
+  if (walls.side_x) {
+    w.gap_m[WallClearance::kXMin] = shape_min_along(shape, pose, Vec3::UnitX()) - walls.lo_m[0];
+    w.gap_m[WallClearance::kXMax] = walls.hi_m[0] + shape_min_along(shape, pose, -Vec3::UnitX());
+  }
+  if (walls.side_y) {
+    w.gap_m[WallClearance::kYMin] = shape_min_along(shape, pose, Vec3::UnitY()) - walls.lo_m[1];
+    w.gap_m[WallClearance::kYMax] = walls.hi_m[1] + shape_min_along(shape, pose, -Vec3::UnitY());
+  }
+  if (walls.floor) w.gap_m[WallClearance::kFloor] = shape_min_along(shape, pose, Vec3::UnitZ()) - walls.lo_m[2];
+  return w;
+}
+
+SwimEnvelope predict_swim_envelope(const GaitInfo& gait, int segments, double segment_length_m, double width_m) {
+  SwimEnvelope e;
+  const double xi = gait.wavelengths_on_body > 0 ? gait.wavelengths_on_body : 1.0;
+  const double r = 0.5 * width_m;
+  if (segments < 1 || !(segment_length_m > 0)) return e;
+  if (segments < 2 || !(gait.amplitude_rad > 0)) {
+    e.wavelength_m = segments * segment_length_m / xi;
+    e.lateral_m = r;
+    e.ahead_m = e.behind_m = 0.5 * segments * segment_length_m + r;
+    return e;
+  }
+  constexpr int kPhases = 48, kSamples = 16;
+  std::vector<double> angles(segments - 1);
+  double sum_lambda = 0;
+  for (int k = 0; k < kPhases; ++k) {
+    const double phase = 2 * kPi * k / kPhases;
+    // model.md §4: beta(i) = beta0 xi sin(2 pi xi i / N - phase).
+    for (int i = 1; i < segments; ++i)
+      angles[i - 1] = gait.amplitude_rad * xi * std::sin(2 * kPi * xi * i / segments - phase);
+    const std::vector<Eigen::Vector2d> line = chain_centerline(angles, segment_length_m, kSamples);
+    sum_lambda += measure_wave_shape(line, xi).wavelength_m;
+    // Joints (segment ends) are every kSamples points; equal segment masses.
+    Eigen::Vector2d com(0, 0), heading(0, 0);
+    for (int seg = 0; seg < segments; ++seg) {
+      const Eigen::Vector2d front = line[seg * kSamples], back = line[(seg + 1) * kSamples];
+      com += 0.5 * (front + back) / segments;
+      heading += (front - back).normalized();
+    }
+    heading.normalize();
+    const Eigen::Vector2d across(-heading.y(), heading.x());
+    for (int j = 0; j <= segments; ++j) {
+      const Eigen::Vector2d rel = line[j * kSamples] - com;
+      e.lateral_m = std::max(e.lateral_m, std::fabs(rel.dot(across)) + r);
+      e.ahead_m = std::max(e.ahead_m, rel.dot(heading) + r);
+      e.behind_m = std::max(e.behind_m, -rel.dot(heading) + r);
+    }
+  }
+  e.wavelength_m = sum_lambda / kPhases;
+  return e;
 }
 
 }  // namespace scincus

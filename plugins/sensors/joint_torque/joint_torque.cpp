@@ -1,5 +1,9 @@
 // Joint angles, targets and motor torques against time, and their summary:
-// torque amplitude per joint, the largest torque, and the tracking error.
+// per joint the torque's Fourier component at the gait frequency over the
+// measured cycles (a least-squares fit of mean + sine + cosine on every step's
+// torque, HarmonicFit in scincus/swim.h) and the RMS of what that fit leaves
+// (the ripple), the largest torque, and the tracking error. The amplitude is
+// not the half-range: one-step spikes of the contact forces would set that.
 #include <scincus/scincus.h>
 
 #include <algorithm>
@@ -22,6 +26,7 @@ class JointTorque : public SensorPlugin {
     series_ = world.open_series(instance_name, cols);
     t_min_.assign(n, INFINITY);
     t_max_.assign(n, -INFINITY);
+    fits_.assign(n, HarmonicFit{});
   }
 
   void sample(World& world) override {
@@ -36,11 +41,15 @@ class JointTorque : public SensorPlugin {
     }
     CycleWindow window = measurement_window(world.gait(), world.settings().duration_s, world.dt_s());
     bool in_window = window.cycles > 0 ? window.contains(t) : true;
+    const double f = world.gait().present ? world.gait().frequency_hz : 0.0;
     if (in_window) {
+      // The phase is counted from the window's start: small arguments for sin/cos.
+      const double phase = 2 * kPi * f * (t - window.start_s);
       for (size_t j = 0; j < joints.size(); ++j) {
         double tau = world.joint_torque_N_m(joints[j]);
         t_min_[j] = std::min(t_min_[j], tau);
         t_max_[j] = std::max(t_max_[j], tau);
+        if (f > 0) fits_[j].add(phase, tau);
       }
     }
     if (!clock_.due(t)) return;
@@ -55,15 +64,22 @@ class JointTorque : public SensorPlugin {
 
   void finish(World& world) override {
     Summary& s = world.summary();
-    std::vector<double> amplitude;
+    std::vector<double> amplitude, ripple, mean, half_range;
     double max_abs = 0.0;
     for (size_t j = 0; j < t_min_.size(); ++j) {
       bool seen = std::isfinite(t_min_[j]);
-      amplitude.push_back(seen ? 0.5 * (t_max_[j] - t_min_[j]) : NAN);
+      half_range.push_back(seen ? 0.5 * (t_max_[j] - t_min_[j]) : NAN);
       if (seen) max_abs = std::max({max_abs, std::fabs(t_min_[j]), std::fabs(t_max_[j])});
+      const HarmonicFit::Result fit = fits_[j].solve();  // NaN without a gait frequency
+      amplitude.push_back(fit.amplitude);
+      ripple.push_back(fit.residual_rms);
+      mean.push_back(fit.mean);
     }
     s.set("max_joint_torque_N_m", max_abs);
     s.set("joint_torque_amplitude_N_m", amplitude);
+    s.set("joint_torque_ripple_N_m", ripple);
+    s.set("joint_torque_mean_N_m", mean);
+    s.set("joint_torque_half_range_N_m", half_range);
     if (err_count_ > 0) {
       s.set("joint_tracking_rms_deg", std::sqrt(sum_sq_err_ / err_count_) * 180.0 / kPi);
       s.set("joint_tracking_max_deg", max_err_ * 180.0 / kPi);
@@ -74,6 +90,7 @@ class JointTorque : public SensorPlugin {
     clock_.save_state(out);
     out.vector(t_min_);
     out.vector(t_max_);
+    out.vector(fits_);
     out.value(sum_sq_err_);
     out.value(max_err_);
     out.value(err_count_);
@@ -82,6 +99,8 @@ class JointTorque : public SensorPlugin {
     clock_.load_state(in);
     in.vector(t_min_);
     in.vector(t_max_);
+    in.vector(fits_);
+    if (fits_.size() != t_min_.size()) throw InputError("joint_torque: checkpoint state has the wrong joint count");
     in.value(sum_sq_err_);
     in.value(max_err_);
     in.value(err_count_);
@@ -91,6 +110,7 @@ class JointTorque : public SensorPlugin {
   SampleClock clock_;
   Series series_;
   std::vector<double> t_min_, t_max_;
+  std::vector<HarmonicFit> fits_;  // one per joint, over the measurement window
   double sum_sq_err_ = 0.0, max_err_ = 0.0;
   long long err_count_ = 0;
 };
@@ -100,7 +120,7 @@ class JointTorque : public SensorPlugin {
 SCINCUS_PLUGIN_LIBRARY(joint_torque) {
   using namespace scincus;
   registry.add(PluginInfo{kind::kSensor, "joint_torque", "1.0",
-                          "joint angles, targets and motor torques; torque amplitude and tracking error",
+                          "joint angles, targets and motor torques; torque fundamental, ripple and tracking error",
                           {real_param("rate_hz", 100.0, "Hz", "sampling rate of the series (0: every step)")
                                .range(0, 1e7)},
                           [](const ParamSet& p) -> std::unique_ptr<PluginBase> {

@@ -1,10 +1,14 @@
 // The swim summary of model.md §5: forward speed over whole cycles after the
 // start-up cycle, the body wave's wavelength, wave speed, wave efficiency and
-// body lengths per cycle.
+// body lengths per cycle; the same per measured cycle with their standard
+// error (the spread a reader needs to compare two runs); and the robot's
+// closest approach to the container's walls (a wall near the body changes
+// the medium's response, so a result measured there is not the open bed's).
 #include <scincus/scincus.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace scincus::sensors {
 
@@ -16,13 +20,15 @@ class SwimSummary : public SensorPlugin {
     series_ = world.open_series(instance_name, {"t_s", "com_x_m", "com_y_m", "com_z_m", "wavelength_m",
                                                 "A_over_lambda", "lift_N"});
     x0_ = robot_center_of_mass(world).x();
+    walls_ = world.service_as<ContainerWalls>("dem.walls");
     sample(world);
   }
 
   void sample(World& world) override {
-    if (!clock_.due(world.time_s())) return;
     const RobotInfo& robot = world.robot();
     if (robot.segments.empty()) return;
+    if (walls_) track_clearance(world);
+    if (!clock_.due(world.time_s())) return;
     Vec3 com = robot_center_of_mass(world);
     WaveShape shape = measure_wave_shape(robot_centerline(world), world.gait().wavelengths_on_body);
     double lift = 0.0;  // vertical force the contacts put on the body
@@ -48,7 +54,24 @@ class SwimSummary : public SensorPlugin {
     };
     CycleWindow window = measurement_window(gait, world.time_s(), world.dt_s());
     double vx = NAN, lambda = NAN, lift = NAN;
+    std::vector<double> v_cycle, eta_cycle;
+    const double f = gait.frequency_hz;
     if (window.cycles >= 1) {
+      const double period = (window.end_s - window.start_s) / window.cycles;
+      for (int k = 0; k < window.cycles; ++k) {
+        const double a = window.start_s + k * period, b = a + period;
+        const double v = (x_at_or_end(b) - x_at(a)) / period;
+        double sum = 0;
+        int n = 0;
+        for (const auto& smp : samples_) {
+          // A sample on a boundary belongs to both cycles, as it does to the window.
+          if (smp.t_s < a - 1e-12 || smp.t_s > b + 1e-12) continue;
+          sum += smp.wavelength_m;
+          ++n;
+        }
+        v_cycle.push_back(v);
+        eta_cycle.push_back(n > 0 ? v / (f * sum / n) : NAN);
+      }
       vx = (x_at_or_end(window.end_s) - x_at(window.start_s)) / (window.end_s - window.start_s);
       double sum_l = 0, sum_f = 0;
       int n = 0;
@@ -65,7 +88,6 @@ class SwimSummary : public SensorPlugin {
     } else {
       out.set("swim_summary_note", "the run is shorter than the start-up cycle plus one whole cycle");
     }
-    const double f = gait.frequency_hz;
     const double vw = f * lambda;
     out.set("measured_cycles", static_cast<long long>(window.cycles));
     out.set("forward_speed_m_s", vx);
@@ -74,17 +96,28 @@ class SwimSummary : public SensorPlugin {
     out.set("wave_efficiency", vx / vw);
     out.set("body_lengths_per_cycle", vx / (f * robot.length_m));
     out.set("mean_lift_N", lift);
+    out.set("forward_speed_per_cycle_m_s", v_cycle);
+    out.set("wave_efficiency_per_cycle", eta_cycle);
+    out.set("forward_speed_se_m_s", mean_and_standard_error(v_cycle).se);
+    out.set("wave_efficiency_se", mean_and_standard_error(eta_cycle).se);
+    if (walls_) report_clearance(out);
   }
 
   void save_state(StateWriter& out) const override {
     clock_.save_state(out);
     out.vector(samples_);
     out.value(x0_);
+    out.value(clearance_);
+    out.value(clearance_t_s_);
+    out.value<std::int32_t>(clearance_segment_);
   }
   void load_state(StateReader& in) override {
     clock_.load_state(in);
     in.vector(samples_);
     in.value(x0_);
+    in.value(clearance_);
+    in.value(clearance_t_s_);
+    clearance_segment_ = in.value<std::int32_t>();
   }
 
  private:
@@ -104,10 +137,57 @@ class SwimSummary : public SensorPlugin {
     return samples_.back().x_m;
   }
 
+  // Every step of the measured cycles (of the whole run when it has none):
+  // the smallest gap between any segment, in its exact shape, and each wall.
+  void track_clearance(const World& world) {
+    CycleWindow window = measurement_window(world.gait(), world.settings().duration_s, world.dt_s());
+    if (window.cycles > 0 && !window.contains(world.time_s())) return;
+    const RobotInfo& robot = world.robot();
+    for (size_t i = 0; i < robot.segments.size(); ++i) {
+      const BodyHandle b = robot.segments[i];
+      const WallClearance w = wall_clearance(*walls_, world.body_desc(b).shape, world.body_pose(b));
+      for (int k = 0; k < WallClearance::kWalls; ++k) {
+        if (w.gap_m[k] < clearance_.gap_m[k]) {
+          if (w.gap_m[k] < clearance_.min_m()) {
+            clearance_t_s_ = world.time_s();
+            clearance_segment_ = static_cast<std::int32_t>(i);
+          }
+          clearance_.gap_m[k] = w.gap_m[k];
+        }
+      }
+    }
+  }
+
+  void report_clearance(Summary& out) const {
+    const double gap = clearance_.min_m(), pd = walls_->mean_diameter_m;
+    if (!std::isfinite(gap)) return;  // no wall is on, or nothing was sampled
+    std::vector<double> by_wall(clearance_.gap_m, clearance_.gap_m + WallClearance::kWalls);
+    out.set("min_wall_clearance_m", gap);
+    out.set("min_wall_clearance_pd", gap / pd);
+    out.set("min_wall_clearance_wall", WallClearance::name(clearance_.closest()));
+    out.set("min_wall_clearance_by_wall_m", by_wall);
+    if (gap < kWarnPd * pd) {
+      char msg[320];
+      std::snprintf(msg, sizeof msg,
+                    "swim_summary: the robot came within %.3g m (%.2g bead diameters) of the container's %s wall "
+                    "(segment %d at t = %.4g s): under %g bead diameters the wall shapes the medium's response "
+                    "(enlarge contacts.dem.container or move the robot)",
+                    gap, gap / pd, WallClearance::name(clearance_.closest()), clearance_segment_ + 1, clearance_t_s_,
+                    kWarnPd);
+      std::fprintf(stderr, "warning: %s\n", msg);
+      out.add_warning(msg);
+    }
+  }
+
+  static constexpr double kWarnPd = 5.0;  // issue 14: closer than 5 bead diameters is reported
   SampleClock clock_;
   Series series_;
   std::vector<Sample> samples_;
   double x0_ = 0.0;
+  const ContainerWalls* walls_ = nullptr;  // the DEM bed's walls; null without a bed
+  WallClearance clearance_;
+  double clearance_t_s_ = NAN;
+  std::int32_t clearance_segment_ = -1;
 };
 
 }  // namespace scincus::sensors
