@@ -103,7 +103,18 @@ class Dem : public ContactPlugin {
     EngineConfig cfg;
     cfg.container = c;
     cfg_container_ = c;
-    check_bodies_inside_container(world);  // before the (long) bed preparation
+    for (int k = 0; k < 3; ++k) {
+      walls_.lo_m[k] = c.lo[k];
+      walls_.hi_m[k] = c.hi[k];
+    }
+    walls_.floor = c.floor;
+    walls_.side_x = c.side_x;
+    walls_.side_y = c.side_y;
+    walls_.mean_diameter_m = pd_m_;
+    world.set_service("dem.walls", &walls_);
+    // Before the (long) bed preparation.
+    check_bodies_inside_container(world);
+    check_planned_clearance(world);
     cfg.density = p_.real("density_kg_m3");
     cfg.skin = p_.real("skin_m");
     cfg.threads = world.threads();
@@ -326,6 +337,130 @@ class Dem : public ContactPlugin {
     }
   }
 
+  // Issue 14: a wall a few bead diameters from the body shapes the medium's
+  // response, so a result measured there is not the open bed's. Checked on
+  // the plan, before the bed is prepared (dem/README.md, "Wall clearance"):
+  // a body starting within kRefusePd of a wall is refused; a planned motion
+  // (a swimming robot's travel at no slip, a kinematic body's drag) that would
+  // bring a body within kWarnPd of a side wall is a warning on stderr and in
+  // the summary's "warnings". The floor is not where the planned motion goes
+  // (its distance is the start's): it is warned at kFloorWarnPd, where the
+  // swim summary's measured clearance would warn after the run (the study's
+  // own buried robot and rod sit 7.99 of its PD above the floor). The swim
+  // summary measures what the run really did.
+  static constexpr double kRefusePd = 1.0, kWarnPd = 8.0, kFloorWarnPd = 5.0;
+
+  void check_planned_clearance(World& world) const {
+    const double pd = pd_m_;
+    const std::string key = p_.path + ".container";
+    auto gap_text = [&](double gap) {
+      char b[64];
+      std::snprintf(b, sizeof b, "%.3g m (%.3g bead diameters)", gap, gap / pd);
+      return std::string(b);
+    };
+    for (int b = 0; b < world.body_count(); ++b) {
+      const BodyDesc& d = world.body_desc(world.body(b));
+      const WallClearance w = wall_clearance(walls_, d.shape, world.body_pose(world.body(b)));
+      if (w.min_m() < kRefusePd * pd)
+        throw p_.error("container", "body '" + d.name + "' starts " + gap_text(w.min_m()) + " from the container's " +
+                                        WallClearance::name(w.closest()) + " wall, closer than " +
+                                        std::to_string(static_cast<int>(kRefusePd)) +
+                                        " bead diameter: move the robot or enlarge the container");
+    }
+    std::vector<std::string> warnings;
+    // `moving`: what the planned motion is (side walls); `body`: who starts
+    // where it starts (the floor).
+    auto warn = [&](const std::string& moving, const std::string& body, const double gap[WallClearance::kWalls]) {
+      for (int k = 0; k < WallClearance::kWalls; ++k) {
+        const bool floor = k == WallClearance::kFloor;
+        const double limit_pd = floor ? kFloorWarnPd : kWarnPd;
+        if (!(gap[k] < limit_pd * pd)) continue;
+        const std::string limit = std::to_string(static_cast<int>(limit_pd)) + " bead diameters";
+        std::string text;
+        if (floor)
+          text = body + " starts " + gap_text(gap[k]) + " above the floor, under " + limit +
+                 " (a deeper bed or a shallower body)";
+        else
+          text = moving + (gap[k] >= 0 ? " would come within " + gap_text(gap[k]) + " of the "
+                                       : " would reach " + gap_text(-gap[k]) + " past the ") +
+                 WallClearance::name(k) + " wall, under " + limit +
+                 " (enlarge the container, move the body or plan a shorter run)";
+        warnings.push_back(key + ": " + text);
+      }
+    };
+    const double duration_s = world.settings().duration_s;
+    char what[400];
+    // Kinematic bodies move at their set velocity for the whole run (rod drag):
+    // the path is straight, so its ends bound the clearance.
+    for (int b = 0; b < world.body_count(); ++b) {
+      const BodyHandle h = world.body(b);
+      const BodyDesc& d = world.body_desc(h);
+      const Vec3 v = world.body_linear_velocity(h);
+      if (!d.kinematic || !(v.norm() > 0)) continue;
+      Pose end = world.body_pose(h);
+      end.position_m += v * duration_s;
+      const WallClearance a = wall_clearance(walls_, d.shape, world.body_pose(h)),
+                          z = wall_clearance(walls_, d.shape, end);
+      double gap[WallClearance::kWalls];
+      for (int k = 0; k < WallClearance::kWalls; ++k) gap[k] = std::min(a.gap_m[k], z.gap_m[k]);
+      std::snprintf(what, sizeof what, "body '%s', dragged %.3g m (%.3g m/s for %.3g s),", d.name.c_str(),
+                    v.norm() * duration_s, v.norm(), duration_s);
+      warn(what, "body '" + d.name + "'", gap);
+    }
+    // A robot with a gait: its travel at no slip (eta = 1, the wave speed
+    // f * lambda for the whole time the gait runs: an upper bound at full
+    // amplitude) along its head's direction, inside the band its outline
+    // sweeps across that direction (model.md §4 shape, predict_swim_envelope).
+    const RobotInfo& robot = world.robot();
+    const GaitInfo& gait = world.gait();
+    if (gait.present && gait.frequency_hz > 0 && !robot.segments.empty() &&
+        !world.body_desc(robot.segments.front()).kinematic) {
+      const SwimEnvelope env = predict_swim_envelope(gait, static_cast<int>(robot.segments.size()),
+                                                     robot.segment_length_m, robot.width_m);
+      const double swim_s = std::max(0.0, duration_s - gait.start_s);
+      const double travel = gait.frequency_hz * env.wavelength_m * swim_s;
+      const Pose head = world.body_pose(robot.segments.front()), tail = world.body_pose(robot.segments.back());
+      Vec3 dir = robot.segments.size() > 1 ? Vec3(head.position_m - tail.position_m) : Vec3(head.orientation * Vec3::UnitX());
+      dir.z() = 0;
+      dir = dir.norm() > 0 ? Vec3(dir.normalized()) : Vec3(Vec3::UnitX());
+      const Vec3 across(-dir.y(), dir.x(), 0), com = robot_center_of_mass(world);
+      double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+      for (double along : {-env.behind_m, travel + env.ahead_m})
+        for (double side : {-env.lateral_m, env.lateral_m}) {
+          const Vec3 q = com + along * dir + side * across;
+          for (int k = 0; k < 2; ++k) {
+            lo[k] = std::min(lo[k], q[k]);
+            hi[k] = std::max(hi[k], q[k]);
+          }
+        }
+      double gap[WallClearance::kWalls] = {INFINITY, INFINITY, INFINITY, INFINITY, INFINITY};
+      if (walls_.side_x) {
+        gap[WallClearance::kXMin] = lo[0] - walls_.lo_m[0];
+        gap[WallClearance::kXMax] = walls_.hi_m[0] - hi[0];
+      }
+      if (walls_.side_y) {
+        gap[WallClearance::kYMin] = lo[1] - walls_.lo_m[1];
+        gap[WallClearance::kYMax] = walls_.hi_m[1] - hi[1];
+      }
+      // The straight start reaches further back than the swimming shape; the
+      // height is the start's (a fixed-depth robot keeps it; one free to
+      // heave may sink, which the run's own clearance measures).
+      for (BodyHandle b : robot.segments) {
+        const WallClearance w = wall_clearance(walls_, world.body_desc(b).shape, world.body_pose(b));
+        for (int k = 0; k < WallClearance::kWalls; ++k) gap[k] = std::min(gap[k], w.gap_m[k]);
+      }
+      std::snprintf(what, sizeof what,
+                    "at no slip (an upper bound: the wave speed f * lambda = %.3g m/s, lambda %.3g m, for the "
+                    "gait's %.3g s) the robot travels %.3g m, its outline %.3g m to either side of its line; it",
+                    gait.frequency_hz * env.wavelength_m, env.wavelength_m, swim_s, travel, env.lateral_m);
+      warn(what, "the robot", gap);
+    }
+    for (const std::string& w : warnings) {
+      std::fprintf(stderr, "dem: warning: %s\n", w.c_str());
+      world.summary().add_warning(w);
+    }
+  }
+
   void remove_overlapping(World& world) {
     ParticleArrays a = engine_->particles(), kept;
     int removed = 0;
@@ -400,6 +535,7 @@ class Dem : public ContactPlugin {
   BedView view_;
   std::vector<BodyState> bodies_;
   dem::Container cfg_container_;
+  ContainerWalls walls_;  // world service "dem.walls" (the swim summary's clearance)
   std::vector<BodyHandle> handles_;
   std::string cache_path_;
   double pd_m_ = 0.00587, fill_m_ = 0, surface_z_ = NAN;
