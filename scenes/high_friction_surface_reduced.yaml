@@ -1,6 +1,14 @@
 # Reduced variant of high_friction_surface.yaml for tests and demos: the same robot and gait
-# in a 0.9 x 0.3 m container filled 0.14 m deep with beads twice as coarse
-# (11.62/11.86 mm, the same law and densities), dt 2e-5 s; a few minutes on 2 cores.
+# in a 1.75 x 0.42 m container filled 0.14 m deep with beads twice as coarse
+# (11.62/11.86 mm, 11.74 mm mean: PD below; the same law and densities), dt 2e-5 s.
+# Sized (issue 14) so that the default run (one start-up and two measured
+# cycles at 1 Hz) keeps every segment at least 8 PD from every wall, even at
+# no slip: the dem plugin's pre-run check takes the travel at the wave speed
+# f * lambda (0.36 m/s at 1 Hz) for the 3 s of the gait, 1.08 m, and the wave's
+# lateral reach (0.087 m about the body's line); the robot's tail starts 9 PD
+# from the back wall.
+# The travel at no slip is one wavelength per cycle at any frequency: with
+# more cycles the check warns before the run (enlarge with --set bed_length_m=...).
 name: high_friction_surface_reduced
 params:
   frequency_hz: 1.0
@@ -13,6 +21,9 @@ params:
   cycles: 3              # the start-up cycle included
   relax_s: 0.1
   fill_m: 0.14
+  bed_length_m: 1.75
+  bed_width_m: 0.42
+  start_x_m: 0.36        # robot centre: its tail 0.106 m (9 PD) from the back wall
 world:
   dt_s: 2.0e-5
   duration_s: "${relax_s + cycles / frequency_hz}"
@@ -20,7 +31,7 @@ robot:
   type: segmented
   segments: "${segments}"
   motion: free_heave
-  center_m: [0.41, 0.15, "${fill_m + gap_m + 0.027}"]
+  center_m: ["${start_x_m}", "${bed_width_m / 2}", "${fill_m + gap_m + 0.027}"]
 gait:
   type: traveling_wave
   frequency_hz: "${frequency_hz}"
@@ -30,7 +41,7 @@ contacts:
   dem:
     law: {type: hertz_coulomb, k: 2.0e5, G_n: 5.0, mu_pp: "${mu_pp}", mu_bp: "${mu_bp}"}
     units: m
-    container: [0.9, 0.3, 0]
+    container: ["${bed_length_m}", "${bed_width_m}", 0]
     fill_depth: "${fill_m}"
     diameters_m: [0.01162, 0.01186]
     density_kg_m3: "${density_kg_m3}"

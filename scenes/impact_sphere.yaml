@@ -2,17 +2,19 @@
 # hits a poured, levelled bed at impact_speed_m_s; an accelerometer records
 # its acceleration in g; summary.json gets peak_acceleration_g and
 # penetration_depth_m.
-# The default bed is reduced (32 x 32 PD, 16 PD deep, ~16k particles) so the
-# scene runs in CI; the study's bed is 188 x 62 PD filled 24 PD deep:
+# The default bed has the study's depth (24 PD: at 3 m/s, the top of the
+# study's 0.5-3 m/s range, a 16 PD bed let the sphere press a bead through
+# the floor) on a reduced footprint (32 x 32 PD, ~29k particles); the study's
+# bed is 188 x 62 PD filled 24 PD deep:
 #   scincus run scenes/impact_sphere.yaml --set bed_length_pd=188 \
-#     --set bed_width_pd=62 --set fill_pd=24        (see scripts/impact_sweep.sh)
+#     --set bed_width_pd=62                          (see scripts/impact_sweep.sh)
 # The bed is prepared once and then loaded from the bed cache.
 name: impact_sphere
 params:
   impact_speed_m_s: 1.4
   bed_length_pd: 32
   bed_width_pd: 32
-  fill_pd: 16
+  fill_pd: 24
   pd_m: 0.00587       # mean particle diameter of the 50:50 5.81/5.93 mm mix
   duration_s: 0.05
 world:

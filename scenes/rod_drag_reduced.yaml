@@ -8,21 +8,25 @@
 # averaged over the second half of the drag. scripts/rft_calibrate.lua sweeps
 # psi_deg and fits the in-plane RFT law.
 #
-# REDUCED for quick checks and CI: a 40 x 32 x 20 PD bed (about 30k
-# particles, 4 PD of bed under the rod) and half the drag distance of
-# scenes/rod_drag.yaml; the drag is noisier and nearer the walls.
+# REDUCED for quick checks: a 40 x 34 x 24 PD bed (the study's depth) and half
+# the drag distance of scenes/rod_drag.yaml. Sized (issue 14) so that at any
+# psi the rod stays at least 8 PD from every wall over the whole drag: 8 PD of
+# bed under it, 8.8 PD beside it broadside, its back end 8.8 PD from the
+# back wall at psi 0 (start_x_m 0.1), its front 9.6 PD from the front wall at
+# the end. The dem plugin warns before the run when a longer drag
+# (travel_m) would come closer.
 name: rod_drag_reduced
 params:
   psi_deg: 90
   speed_m_s: 0.1        # quasi-static: Froude number v^2/(g w) ~ 0.04
   travel_m: 0.03        # drag distance (half a rod length: reduced)
   pd_m: 0.00587         # mean particle diameter
-  fill_pd: 20           # bed depth (reduced: 4 PD under the rod)
+  fill_pd: 24           # bed depth (the study's: 8 PD under the rod)
   length_pd: 40
-  width_pd: 32
+  width_pd: 34
   top_depth_m: 0.04     # rod top below the surface (the study's burial depth)
   height_m: 0.054
-  start_x_m: 0.085
+  start_x_m: 0.1
   density_kg_m3: 1060
   mu_pp: 0.08
   mu_bp: 0.27
