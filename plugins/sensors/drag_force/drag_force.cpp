@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "scincus/dem/types.h"
+
 namespace scincus::sensors {
 
 class DragForce : public SensorPlugin {
@@ -28,6 +30,10 @@ class DragForce : public SensorPlugin {
       else if (s.kind == ShapeKind::Box) length_m_ = 2 * s.half_extents_m.x();
       else length_m_ = 2 * s.radius_m;
     }
+    // A segment prism's straight part alone: the drag per unit length without
+    // the end caps (from the DEM bed's split of the force, where present).
+    loads_ = world.service_as<dem::BodyLoadsView>("dem.body_loads");
+    straight_m_ = s.kind == ShapeKind::SegmentPrism ? s.length_m : 0.0;
     const double duration = world.settings().duration_s;
     from_s_ = p_.real("average_from_s");
     if (from_s_ < 0) from_s_ = 0.5 * duration;
@@ -68,6 +74,12 @@ class DragForce : public SensorPlugin {
       sum_[0] += along; sum_[1] += side; sum_[2] += f.z(); sum_[3] += par; sum_[4] += perp;
       sq_[0] += along * along; sq_[1] += side * side; sq_[3] += par * par; sq_[4] += perp * perp;
       psi_ = psi;
+      if (has_ends()) {
+        const dem::BodyLoad& l = (*loads_->loads)[body_.index];
+        const Eigen::Vector2d fs(f.x() - l.end_force[0], f.y() - l.end_force[1]);
+        sum_ends_[0] += -fs.dot(t) * (vt >= 0 ? 1.0 : -1.0) / straight_m_;
+        sum_ends_[1] += -fs.dot(n) * (vn >= 0 ? 1.0 : -1.0) / straight_m_;
+      }
     }
   }
 
@@ -76,12 +88,16 @@ class DragForce : public SensorPlugin {
     out.value(n_);
     out.value(psi_);
     for (int k = 0; k < 5; ++k) { out.value(sum_[k]); out.value(sq_[k]); }
+    out.value(sum_ends_[0]);
+    out.value(sum_ends_[1]);
   }
   void load_state(StateReader& in) override {
     clock_.load_state(in);
     in.value(n_);
     in.value(psi_);
     for (int k = 0; k < 5; ++k) { in.value(sum_[k]); in.value(sq_[k]); }
+    in.value(sum_ends_[0]);
+    in.value(sum_ends_[1]);
   }
 
   void finish(World& world) override {
@@ -101,6 +117,11 @@ class DragForce : public SensorPlugin {
     s.set("drag_lift_N", mean(2));
     s.set("drag_par_N_m", mean(3));
     s.set("drag_perp_N_m", mean(4));
+    if (has_ends()) {
+      s.set("drag_straight_length_m", straight_m_);
+      s.set("drag_par_straight_N_m", sum_ends_[0] / n_);
+      s.set("drag_perp_straight_N_m", sum_ends_[1] / n_);
+    }
     // Fluctuations (standard deviation of the samples, not of the mean).
     s.set("drag_along_sd_N", sd(0));
     s.set("drag_across_sd_N", sd(1));
@@ -116,6 +137,12 @@ class DragForce : public SensorPlugin {
   double length_m_ = 0.0, from_s_ = 0.0, psi_ = 0.0;
   long long n_ = 0;
   double sum_[5] = {0, 0, 0, 0, 0}, sq_[5] = {0, 0, 0, 0, 0};
+  const dem::BodyLoadsView* loads_ = nullptr;
+  double straight_m_ = 0.0;
+  double sum_ends_[2] = {0, 0};  // par, perp of the straight part (N/m)
+  bool has_ends() const {
+    return loads_ && loads_->loads && straight_m_ > 0 && body_.index < static_cast<int>(loads_->loads->size());
+  }
 };
 
 }  // namespace scincus::sensors

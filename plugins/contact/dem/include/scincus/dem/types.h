@@ -76,6 +76,16 @@ struct BodyLoad {
   double force[3] = {0, 0, 0};
   double torque[3] = {0, 0, 0};
   long long contacts = 0;  // particle contacts summed over the sub-steps
+  // The part of `force` from contacts on a segment prism's end caps (beyond
+  // its straight part): what a lone rod meets and a segment of a chain, whose
+  // ends are joined to its neighbours', mostly does not.
+  double end_force[3] = {0, 0, 0};
+};
+
+/// World service "dem.body_loads" (a BodyLoadsView*): the bed's loads on
+/// each World body of the last step, indexed by BodyHandle::index.
+struct BodyLoadsView {
+  const std::vector<BodyLoad>* loads = nullptr;
 };
 
 struct EngineConfig {
