@@ -97,16 +97,18 @@ TEST(DemScenes, TooCoarseTimeStepIsRefusedWithTheLargestSafeStep) {
   EXPECT_EQ(r.rc, 2) << r.out;
   EXPECT_NE(r.out.find("world.dt_s"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("largest safe step"), std::string::npos) << r.out;
-  const double m1 = demtest::mass(0.00581 / 2), m2 = demtest::mass(0.00593 / 2), meff = m1 * m2 / (m1 + m2);
-  // the message's step is 1/50 of the undamped contact duration of the smallest pair (two 5.81 mm spheres
-  // would be shorter; the scene has one of each, so the plugin's bound uses the smallest radius twice)
-  (void)meff;
+  // the message's step is 1/50 of the undamped contact duration of the
+  // smallest pair (the plugin's bound uses the smallest radius twice: two
+  // 5.81 mm spheres), checked against an RK4 integration of m x'' = -k x^1.5
+  // rather than the law's own closed form
   const auto p = r.out.find("largest safe step is ");
   ASSERT_NE(p, std::string::npos);
   const double safe = std::strtod(r.out.c_str() + p + 21, nullptr);
-  scincus::dem::HertzCoulomb::Params law;
+  const scincus::dem::HertzCoulomb::Params law;
   const double mm = demtest::mass(0.00581 / 2) / 2;
-  EXPECT_NEAR(safe, scincus::dem::HertzCoulomb::contact_duration(law, mm, 0, 3.0) / 50, 1e-3 * safe);
+  const double tc = demtest::rk4_head_on([&](double x, double) { return law.k * std::pow(x, 1.5); }, mm, 3.0, 1e-8)
+                        .duration_s;
+  EXPECT_NEAR(safe, tc / 50, 2e-3 * safe);
   // the same scene at a fine enough step runs
   EXPECT_EQ(run(scene("collision_pair.yaml"), "--set speed_m_s=3 --set world.dt_s=5e-6", dir, dir + "/cache").rc, 0);
 }
@@ -137,8 +139,13 @@ TEST(DemScenes, PouredBedIsRandomlyPacked) {
   EXPECT_GT(phi, 0.55) << a.summary;
   EXPECT_LT(phi, 0.66) << a.summary;
   EXPECT_GT(number(a.summary, "particles"), 600);
-  // levelled: the surface is the fill height, no particle centre above it
-  EXPECT_NEAR(number(a.summary, "bed_surface_z_m"), 6 * 0.00587, 1e-12);
+  // levelled at the fill height: no particle centre above it, and the top
+  // layer within a diameter below it (the relaxation after levelling lets the
+  // bed sink by its overlaps only, ~1e-4 m)
+  const double fill = 6 * 0.00587, top = number(a.summary, "bed_highest_centre_z_m");
+  EXPECT_NEAR(number(a.summary, "bed_surface_z_m"), fill, 1e-12);
+  EXPECT_LE(top, fill) << a.summary;
+  EXPECT_GT(top, fill - 0.00587) << a.summary;
 }
 
 TEST(DemScenes, BedIsCachedAndRebuiltWhenCorrupted) {

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "scincus/dem/bed.h"
+#include "scincus/dem/body_shell.h"
 #include "scincus/dem/engine.h"  // geometry helpers (detail::shape_distance)
 #include "scincus/dem/types.h"
 
@@ -147,6 +148,10 @@ class Dem : public ContactPlugin {
       poured_ = true;
       report_bed(sum);
       if (!cache_path_.empty()) sum.set("bed_cache_file", cache_path_);
+      // the levelling, seen in the particles themselves (not the configured fill height)
+      double top = -std::numeric_limits<double>::infinity();
+      for (const double z : engine_->particles().z) top = std::max(top, z);
+      sum.set("bed_highest_centre_z_m", top);
     }
     engine_->set_dt(cfg.dt);
     engine_->set_gravity(cfg.gravity);
@@ -155,16 +160,28 @@ class Dem : public ContactPlugin {
     // for a given scene and thread setting).
     engine_->set_threads(std::max(1, std::min(cfg.threads, engine_->count() / 4000)));
 
-    // --- bodies: particles inside a body at the start are removed ---
+    // --- bodies: the particles they displace at the start ---
     collect_bodies(world);
-    if (p_.boolean("remove_overlapping") && !bodies_.empty()) remove_overlapping(world);
+    if (p_.boolean("remove_overlapping") && !bodies_.empty()) {
+      // auto: a robot with a gait relaxes in the bed before it moves (it can
+      // grow meanwhile); an intruder or a dragged rod moves from the start
+      const std::string& insertion = p_.choice("insertion");
+      const bool grow = insertion == "grow" || (insertion == "auto" && world.gait().present);
+      if (grow) start_growing_bodies(world);
+      else remove_overlapping(world);
+    }
+    apply_inset(0.0);
     engine_->set_bodies(bodies_);
+    // a resumed run computes it from the same starting bed, so its summary keeps the key's place
+    if (poured_ && !bodies_.empty()) report_shell(world, "shell_packing_fraction_start");
 
     sum.set("particles", static_cast<long long>(engine_->count()));
     sum.set("dem_law", engine_->law_description());
     sum.set("dem_mean_diameter_m", pd_m_);
     update_view();
     world.set_service("dem.bed", &view_);
+    body_loads_.loads = &indexed_loads_;
+    world.set_service("dem.body_loads", &body_loads_);
     snapshot_every_ = p_.real("snapshot_interval_s");
     if (snapshot_every_ > 0 && !world.resuming()) write_snapshot(world);
     // Checked here, on the starting state, so that a resumed run (whose
@@ -184,6 +201,10 @@ class Dem : public ContactPlugin {
     out.value(rep_.from_cache);
     out.value(rep_.wall_s);
     out.value(rep_.settle_time_s);
+    out.value(inset0_m_);
+    out.value(shell_reported_);
+    out.value(shell_start_);
+    out.value(shell_relaxed_);
   }
 
   void load_state(StateReader& in) override {
@@ -194,7 +215,13 @@ class Dem : public ContactPlugin {
     rep_.from_cache = in.value<bool>();
     in.value(rep_.wall_s);
     in.value(rep_.settle_time_s);
+    in.value(inset0_m_);
+    in.value(shell_reported_);
+    in.value(shell_start_);
+    in.value(shell_relaxed_);
     if (poured_) report_bed(*summary_);
+    if (std::isfinite(shell_start_)) summary_->set("shell_packing_fraction_start", shell_start_);
+    if (std::isfinite(shell_relaxed_)) summary_->set("shell_packing_fraction_relaxed", shell_relaxed_);
     update_view();
   }
 
@@ -217,10 +244,19 @@ class Dem : public ContactPlugin {
   }
 
   void apply_forces(World& world) override {
+    // the bed around the bodies once it has relaxed, as the gait starts
+    if (poured_ && !bodies_.empty() && !shell_reported_ && world.gait().present &&
+        world.time_s() >= world.gait().start_s - 0.5 * world.dt_s()) {
+      report_shell(world, "shell_packing_fraction_relaxed");
+      shell_reported_ = true;
+    }
     collect_bodies(world);
+    apply_inset(world.time_s());
     engine_->set_bodies(bodies_);
     engine_->run(substeps_);
     const auto& loads = engine_->body_loads();
+    indexed_loads_.assign(world.body_count(), dem::BodyLoad{});
+    for (std::size_t k = 0; k < loads.size(); ++k) indexed_loads_[handles_[k].index] = loads[k];
     for (std::size_t k = 0; k < loads.size(); ++k) {
       if (loads[k].contacts == 0) continue;
       const BodyHandle h = handles_[k];
@@ -461,6 +497,80 @@ class Dem : public ContactPlugin {
     }
   }
 
+  // `insertion: grow`: only the particles whose centre lies inside a body
+  // are removed (about what the body displaces: its volume times the bed's
+  // packing fraction); the bodies start shrunk by the deepest overlap left
+  // (their surfaces offset inward) and grow back to their size over grow_s,
+  // pushing the bed aside, so no void shell is left around them.
+  void start_growing_bodies(World& world) {
+    grow_s_ = p_.real("grow_s");
+    const GaitInfo& gait = world.gait();
+    if (gait.present && gait.start_s < grow_s_ - 1e-12) {
+      char msg[256];
+      std::snprintf(msg, sizeof msg,
+                    "the bodies grow to their size over %.4g s but the gait starts at %.4g s: shorten grow_s or "
+                    "start the gait later (the scene's relax_s)",
+                    grow_s_, gait.start_s);
+      throw p_.error("grow_s", msg);
+    }
+    ParticleArrays a = engine_->particles(), kept;
+    int removed = 0;
+    double deepest = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      double dmin = std::numeric_limits<double>::infinity();
+      for (const BodyState& b : bodies_) dmin = std::min(dmin, body_distance(b, a.x[i], a.y[i], a.z[i]));
+      if (dmin < 0) { ++removed; continue; }
+      deepest = std::max(deepest, a.radius[i] - dmin);
+      kept.push(a.x[i], a.y[i], a.z[i], a.radius[i], a.vx[i], a.vy[i], a.vz[i], a.wx[i], a.wy[i], a.wz[i]);
+    }
+    for (const BodyState& b : bodies_) {
+      const double thinnest = b.shape == 0 ? b.radius
+                              : b.shape == 1 ? std::min({b.half[0], b.half[1], b.half[2]})
+                                             : 0.5 * std::min(b.width, b.height);
+      if (deepest >= thinnest)
+        throw p_.error("insertion", "a body is thinner than the particles it overlaps: it cannot grow among "
+                                    "them (use insertion: remove)");
+    }
+    inset0_m_ = deepest;
+    if (removed > 0) engine_->set_particles(kept);
+    world.summary().set("dem_particles_removed_for_bodies", static_cast<long long>(removed));
+    world.summary().set("dem_body_inset_start_m", inset0_m_);
+  }
+
+  // The bodies' inward surface offset at time t (linear growth).
+  void apply_inset(double t_s) {
+    const double inset = grow_s_ > 0 ? inset0_m_ * std::max(0.0, 1.0 - t_s / grow_s_) : 0.0;
+    for (BodyState& b : bodies_) b.inset = inset;
+  }
+
+  static double body_distance(const BodyState& b, double x, double y, double z) {
+    double m[9];
+    dem::detail::quat_to_matrix(b.q, m);
+    const double rel[3] = {x - b.pos[0], y - b.pos[1], z - b.pos[2]};
+    const double pl[3] = {m[0] * rel[0] + m[3] * rel[1] + m[6] * rel[2], m[1] * rel[0] + m[4] * rel[1] + m[7] * rel[2],
+                          m[2] * rel[0] + m[5] * rel[1] + m[8] * rel[2]};
+    double n[3];
+    return dem::detail::shape_distance(b, pl, n);
+  }
+
+  // Solid fraction of the bed in a shell one mean diameter thick around the
+  // bodies (at their full size), beside the bed's own packing fraction.
+  void report_shell(World& world, const char* key) {
+    const ParticleArrays p = engine_->particles();
+    long long points = 0;
+    double solid = 0;
+    for (BodyState b : bodies_) {
+      b.inset = 0;
+      const dem::ShellPacking s = dem::body_shell_packing(b, p, cfg_container_, surface_z_, pd_m_, pd_m_ / 8);
+      if (s.points == 0) continue;
+      points += s.points;
+      solid += s.solid_fraction * s.points;
+    }
+    const double f = points > 0 ? solid / points : NAN;
+    (std::string(key) == "shell_packing_fraction_start" ? shell_start_ : shell_relaxed_) = f;
+    world.summary().set(key, f);
+  }
+
   void remove_overlapping(World& world) {
     ParticleArrays a = engine_->particles(), kept;
     int removed = 0;
@@ -541,6 +651,12 @@ class Dem : public ContactPlugin {
   double pd_m_ = 0.00587, fill_m_ = 0, surface_z_ = NAN;
   int substeps_ = 1;
   bool poured_ = false;
+  std::vector<dem::BodyLoad> indexed_loads_;  // the last step's loads by BodyHandle::index
+  dem::BodyLoadsView body_loads_;
+  // insertion: grow (inset0_m_: the bodies' inward offset at t = 0)
+  double inset0_m_ = 0, grow_s_ = 0;
+  bool shell_reported_ = false;
+  double shell_start_ = NAN, shell_relaxed_ = NAN;
   Summary* summary_ = nullptr;
   double stable_dt_s_ = 0;
   long long rebuilds_at_start_ = 0;
@@ -592,6 +708,13 @@ SCINCUS_PLUGIN_LIBRARY(dem) {
           real_param("steps_per_contact", 50, "1", "time-step check: steps per shortest contact duration").above(1),
           real_param("max_particle_speed_m_s", 20, "m/s", "a faster particle stops the run (impossible energy)").above(0),
           bool_param("remove_overlapping", true, "remove particles that overlap a body at the start"),
+          choice_param("insertion", "auto", {"auto", "grow", "remove"},
+                       "how bodies enter the bed at the start: grow = remove the particles whose centre is inside a "
+                       "body, then grow the bodies to their size over grow_s (no void around them); remove = remove "
+                       "every particle overlapping a body (leaves a void shell up to one diameter thick); auto = grow "
+                       "when the scene has a gait (a robot relaxing before it swims), else remove"),
+          real_param("grow_s", 0.025, "s", "insertion: grow: time over which the bodies grow to their size (before "
+                                           "the gait starts)").above(0),
           real_param("snapshot_interval_s", 0, "s", "write vtk/<name>_NNNNNN.vtp every interval (0: never)").at_least(0),
           bool_param("snapshot_final", false, "write vtk/<name>_final.vtp at the end"),
       },
