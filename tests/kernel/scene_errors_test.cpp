@@ -1,5 +1,7 @@
 // Every kind of scene error names file:line:column and the dotted key.
 #include <gtest/gtest.h>
+
+#include <filesystem>
 #include <scincus/scincus.h>
 #include <scincus/scene.h>
 
@@ -170,10 +172,16 @@ TEST(SceneCheckCommand, BrokenSceneExits2WithLocation) {
 }
 
 TEST(SceneCheckCommand, AllShippedScenesValidate) {
-  for (const char* s : {"scenes/rigid_floor_isotropic.yaml", "scenes/rigid_floor_anisotropic.yaml"}) {
-    auto r = scincus::test::run_scincus("check " + scincus::test::source_path(s));
-    EXPECT_EQ(r.exit_code, 0) << s << "\n" << r.output;
+  // every scene file shipped under scenes/ (demos included), found on disk
+  // so that a new scene is checked without being listed here
+  int checked = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(scincus::test::source_path("scenes"))) {
+    if (!e.is_regular_file() || e.path().extension() != ".yaml") continue;
+    auto r = scincus::test::run_scincus("check '" + e.path().string() + "'");
+    EXPECT_EQ(r.exit_code, 0) << e.path() << "\n" << r.output;
+    ++checked;
   }
+  EXPECT_GE(checked, 16);
 }
 
 }  // namespace

@@ -52,14 +52,17 @@ TEST(FloorRun, JointsTrackTheGaitWithinOneDegree) {
     FloorRun r = run_floor(scene, "--set cycles=2");
     double rms = json_number(r.summary, "joint_tracking_rms_deg");
     EXPECT_LT(rms, 1.0) << scene;
-    EXPECT_GE(rms, 0.0);
+    EXPECT_GT(rms, 0.0) << scene;  // a motor never tracks exactly
     // Independently of the sensor's own figure: angle against target in the series.
     auto cols = scincus::test::read_csv_columns(r.dir + "/series/joint_torque.csv");
     double sum = 0;
     size_t n = 0;
     for (size_t j = 1; j + 2 < cols.size(); j += 3)
       for (size_t k = 0; k < cols[j].size(); ++k, ++n) sum += std::pow(cols[j][k] - cols[j + 1][k], 2);
-    EXPECT_LT(std::sqrt(sum / n) * 180 / M_PI, 1.0);
+    const double series_rms_deg = std::sqrt(sum / n) * 180 / M_PI;
+    EXPECT_LT(series_rms_deg, 1.0);
+    // the sensor's figure (every step) is the series' (every 10 ms) up to the sampling
+    EXPECT_NEAR(series_rms_deg, rms, 0.25 * rms) << scene;
     // The gait is really moving the joints (about beta0 ~ 0.9 rad at N = 7).
     double peak = 0;
     for (double a : cols[1]) peak = std::max(peak, std::fabs(a));
