@@ -42,3 +42,4 @@ sensors:
   markers: {rate_hz: 100}
   joint_torque: {rate_hz: 200}
   swim_summary: {rate_hz: 200}
+  segment_forces: {rate_hz: 100}

@@ -48,5 +48,6 @@ sensors:
   com_tracker: {rate_hz: 100}
   joint_torque: {rate_hz: 100}
   swim_summary: {rate_hz: 200}
+  segment_forces: {rate_hz: 100}
   rft_prediction:
     medium: media/study_beads_rft.yaml

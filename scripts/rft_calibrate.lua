@@ -8,7 +8,14 @@
 -- same rod at the same depth.
 --
 --   scincus script scripts/rft_calibrate.lua [--full] [--values 0,15,30,45,60,75,90]
---       [--source dem|rft|surface] [--medium FILE] [--medium-out FILE] [--name NAME] [--out DIR] [--jobs N]
+--       [--source dem|rft|surface] [--drag rod|straight] [--medium FILE] [--medium-out FILE] [--name NAME]
+--       [--out DIR] [--jobs N]
+--
+-- --drag rod (default): the lone rod's drag per unit of its RFT length (the
+--   straight part plus its two end caps). --drag straight (DEM only): the
+--   drag on the straight part alone (the bed's force on the end caps taken
+--   out), per unit of the straight length: what a segment of a chain, its
+--   ends joined to its neighbours', meets.
 --
 -- --source dem (default): the DEM bed (scenes/rod_drag_reduced.yaml, or
 --   scenes/rod_drag.yaml with --full).
@@ -28,11 +35,17 @@ local o = X.parse{name = "rft_calibrate", values = {0, 15, 30, 45, 60, 75, 90},
                              medium = "medium file for --source rft|surface",
                              ["medium-out"] = "medium file to write (default <out>/rft_medium.yaml)",
                              name = "name of the medium written (default study_beads)",
-                             ["add-csv"] = "earlier rft_calibrate.csv whose angles join the fit (angles not run now)"}}
+                             ["add-csv"] = "earlier rft_calibrate.csv whose angles join the fit (angles not run now)",
+                             drag = "rod (default: the lone rod, end caps included) or straight (its straight part, DEM)"}}
 local source = o.extra.source or "dem"
 if source ~= "dem" and source ~= "rft" and source ~= "surface" then
   error("--source must be dem, rft or surface, got '" .. source .. "'", 0)
 end
+local drag = o.extra.drag or "rod"
+if drag ~= "rod" and drag ~= "straight" then error("--drag must be rod or straight, got '" .. drag .. "'", 0) end
+if drag == "straight" and source ~= "dem" then error("--drag straight needs --source dem (the bed splits off the caps)", 0) end
+local par_key = drag == "straight" and "drag_par_straight_N_m" or "drag_par_N_m"
+local perp_key = drag == "straight" and "drag_perp_straight_N_m" or "drag_perp_N_m"
 local root = scincus.script_dir .. "/.."
 local rft_scene_file = root .. "/scenes/rod_drag_rft.yaml"
 local scene_file
@@ -69,8 +82,10 @@ for k, r in ipairs(results) do
     drag_along_N = X.num(r.summary, "drag_along_N"),
     drag_across_N = X.num(r.summary, "drag_across_N"),
     lift_N = X.num(r.summary, "drag_lift_N"),
-    f_par_N_m = X.num(r.summary, "drag_par_N_m"),
-    f_perp_N_m = X.num(r.summary, "drag_perp_N_m"),
+    f_par_N_m = X.num(r.summary, par_key),
+    f_perp_N_m = X.num(r.summary, perp_key),
+    rod_par_N_m = X.num(r.summary, "drag_par_N_m"),
+    rod_perp_N_m = X.num(r.summary, "drag_perp_N_m"),
     f_par_sd_N_m = X.num(r.summary, "drag_par_sd_N_m"),
     f_perp_sd_N_m = X.num(r.summary, "drag_perp_sd_N_m"),
     status = r.status,
@@ -147,7 +162,8 @@ do
 end
 
 local medium_out = o.extra["medium-out"] or (o.out .. "/rft_medium.yaml")
-local what = source == "dem" and ("DEM drag, " .. scene_file:match("([^/]+)$"))
+local what = source == "dem" and ("DEM drag" .. (drag == "straight" and " of the straight part" or "") .. ", "
+                                  .. scene_file:match("([^/]+)$"))
              or (source .. " drag of medium " .. medium_in)
 F.write_medium(medium_out, {
   name = o.extra.name or "study_beads",
@@ -161,7 +177,8 @@ F.write_medium(medium_out, {
   measured = {psi_deg = data.psi_deg, f_par = data.f_par, f_perp = data.f_perp},
 })
 
-local columns = {"psi_deg", "drag_along_N", "drag_across_N", "lift_N", "f_par_N_m", "f_perp_N_m", "f_par_sd_N_m",
+local columns = {"psi_deg", "drag_along_N", "drag_across_N", "lift_N", "f_par_N_m", "f_perp_N_m", "rod_par_N_m",
+                 "rod_perp_N_m", "f_par_sd_N_m",
                  "f_perp_sd_N_m", "fit_par_N_m", "fit_perp_N_m", "li2013_par_N_m", "li2013_perp_N_m", "status"}
 scincus.write_csv(o.out .. "/rft_calibrate.csv", {columns = columns, rows = rows})
 scincus.write_json(o.out .. "/rft_calibrate.json", {source = source, scene = scene_file, fit = fit, zeta = zeta,
