@@ -3,6 +3,7 @@
 // uninterrupted run's series and summary bit for bit.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "test_util.h"
@@ -51,14 +52,28 @@ TEST(DemCheckpoint, ResumedImpactEqualsUninterruptedBitForBit) {
   EXPECT_GT(scincus::test::json_number(read_text(d.root + "/split/summary.json"), "peak_acceleration_g"), 0.5);
 }
 
-TEST(DemCheckpoint, ResumeAtAnotherThreadCountStillFinishes) {
+TEST(DemCheckpoint, ResumeAtAnotherThreadCountContinuesTheSameImpact) {
+  // The bed (~1,500 beads) is below the default 4,000 particles per thread:
+  // particles_per_thread = 500 makes the runs really use 2 threads.
   ImpactDirs d = impact_setup("dem_ckpt_threads");
-  auto r = run_scincus("run " + d.scene_args + " --out " + d.root + "/split --threads 1 --checkpoint-every 0.002"
-                       " --stop-at 0.005");
+  const std::string threads = " --set contacts.dem.particles_per_thread=500";
+  auto r = run_scincus("run " + d.scene_args + threads + " --out " + d.root + "/whole --threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_scincus("run " + d.scene_args + threads + " --out " + d.root + "/split --threads 1 --checkpoint-every 0.002"
+                  " --stop-at 0.005");
   ASSERT_EQ(r.exit_code, 3) << r.output;
   r = run_scincus("run --resume " + d.root + "/split --quiet --threads 2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(read_text(d.root + "/split/summary.json").find("\"status\": \"ok\""), std::string::npos);
+  const std::string whole = read_text(d.root + "/whole/summary.json"), split = read_text(d.root + "/split/summary.json");
+  EXPECT_NE(split.find("\"status\": \"ok\""), std::string::npos);
+  EXPECT_NE(whole.find("\"dem_threads\": 2"), std::string::npos) << whole;
+  EXPECT_NE(split.find("\"dem_threads\": 2"), std::string::npos) << split;
+  // 1 thread then 2 against 2 throughout: the same impact to round-off
+  // (the sums over threads differ in order), not bit for bit
+  for (const char* key : {"peak_acceleration_g", "penetration_depth_m"}) {
+    const double a = scincus::test::json_number(whole, key), b = scincus::test::json_number(split, key);
+    EXPECT_NEAR(a, b, 1e-6 * std::fabs(a)) << key;
+  }
 }
 
 }  // namespace

@@ -158,7 +158,10 @@ class Dem : public ContactPlugin {
     // Small beds run on fewer threads: a parallel region costs more than
     // the work below a few thousand particles (results stay deterministic
     // for a given scene and thread setting).
-    engine_->set_threads(std::max(1, std::min(cfg.threads, engine_->count() / 4000)));
+    const long long per_thread = p_.integer("particles_per_thread");
+    const int threads = static_cast<int>(std::max(1LL, std::min<long long>(cfg.threads, engine_->count() / per_thread)));
+    engine_->set_threads(threads);
+    sum.set("dem_threads", static_cast<long long>(threads));
 
     // --- bodies: the particles they displace at the start ---
     collect_bodies(world);
@@ -180,7 +183,8 @@ class Dem : public ContactPlugin {
     sum.set("dem_mean_diameter_m", pd_m_);
     update_view();
     world.set_service("dem.bed", &view_);
-    body_loads_.loads = &indexed_loads_;
+    body_loads_.loads = &engine_->body_loads();
+    body_loads_.handles = &handles_;
     world.set_service("dem.body_loads", &body_loads_);
     snapshot_every_ = p_.real("snapshot_interval_s");
     if (snapshot_every_ > 0 && !world.resuming()) write_snapshot(world);
@@ -255,8 +259,6 @@ class Dem : public ContactPlugin {
     engine_->set_bodies(bodies_);
     engine_->run(substeps_);
     const auto& loads = engine_->body_loads();
-    indexed_loads_.assign(world.body_count(), dem::BodyLoad{});
-    for (std::size_t k = 0; k < loads.size(); ++k) indexed_loads_[handles_[k].index] = loads[k];
     for (std::size_t k = 0; k < loads.size(); ++k) {
       if (loads[k].contacts == 0) continue;
       const BodyHandle h = handles_[k];
@@ -651,7 +653,6 @@ class Dem : public ContactPlugin {
   double pd_m_ = 0.00587, fill_m_ = 0, surface_z_ = NAN;
   int substeps_ = 1;
   bool poured_ = false;
-  std::vector<dem::BodyLoad> indexed_loads_;  // the last step's loads by BodyHandle::index
   dem::BodyLoadsView body_loads_;
   // insertion: grow (inset0_m_: the bodies' inward offset at t = 0)
   double inset0_m_ = 0, grow_s_ = 0;
@@ -707,6 +708,10 @@ SCINCUS_PLUGIN_LIBRARY(dem) {
                      "largest relative speed expected at a contact (time-step check)").above(0),
           real_param("steps_per_contact", 50, "1", "time-step check: steps per shortest contact duration").above(1),
           real_param("max_particle_speed_m_s", 20, "m/s", "a faster particle stops the run (impossible energy)").above(0),
+          int_param("particles_per_thread", 4000,
+                    "fewest particles per OpenMP thread: smaller beds run on fewer threads than asked (a parallel "
+                    "region costs more than the work below a few thousand particles)")
+              .range(1, 1e9),
           bool_param("remove_overlapping", true, "remove particles that overlap a body at the start"),
           choice_param("insertion", "auto", {"auto", "grow", "remove"},
                        "how bodies enter the bed at the start: grow = remove the particles whose centre is inside a "

@@ -74,8 +74,8 @@ class DragForce : public SensorPlugin {
       sum_[0] += along; sum_[1] += side; sum_[2] += f.z(); sum_[3] += par; sum_[4] += perp;
       sq_[0] += along * along; sq_[1] += side * side; sq_[3] += par * par; sq_[4] += perp * perp;
       psi_ = psi;
-      if (has_ends()) {
-        const dem::BodyLoad& l = (*loads_->loads)[body_.index];
+      if (const dem::BodyLoad* end = has_ends() ? loads_->find(body_) : nullptr) {
+        const dem::BodyLoad& l = *end;
         const Eigen::Vector2d fs(f.x() - l.end_force[0], f.y() - l.end_force[1]);
         sum_ends_[0] += -fs.dot(t) * (vt >= 0 ? 1.0 : -1.0) / straight_m_;
         sum_ends_[1] += -fs.dot(n) * (vn >= 0 ? 1.0 : -1.0) / straight_m_;
@@ -140,9 +140,7 @@ class DragForce : public SensorPlugin {
   const dem::BodyLoadsView* loads_ = nullptr;
   double straight_m_ = 0.0;
   double sum_ends_[2] = {0, 0};  // par, perp of the straight part (N/m)
-  bool has_ends() const {
-    return loads_ && loads_->loads && straight_m_ > 0 && body_.index < static_cast<int>(loads_->loads->size());
-  }
+  bool has_ends() const { return loads_ && straight_m_ > 0; }
 };
 
 }  // namespace scincus::sensors

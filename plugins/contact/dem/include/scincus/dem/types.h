@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "scincus/body.h"
 #include "scincus/plugin.h"
 #include "scincus/state.h"
 
@@ -83,9 +84,16 @@ struct BodyLoad {
 };
 
 /// World service "dem.body_loads" (a BodyLoadsView*): the bed's loads on
-/// each World body of the last step, indexed by BodyHandle::index.
+/// the World bodies in the last step, (*loads)[k] on body (*handles)[k].
 struct BodyLoadsView {
   const std::vector<BodyLoad>* loads = nullptr;
+  const std::vector<BodyHandle>* handles = nullptr;
+  const BodyLoad* find(BodyHandle h) const {
+    if (!loads || !handles) return nullptr;
+    for (std::size_t k = 0; k < handles->size() && k < loads->size(); ++k)
+      if ((*handles)[k] == h) return &(*loads)[k];
+    return nullptr;
+  }
 };
 
 struct EngineConfig {
