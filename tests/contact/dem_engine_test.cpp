@@ -91,8 +91,8 @@ TEST(DemCollision, PairRestitutionAndDurationMatchRk4) {
     const Measured got = dem_pair(p, v, ref.duration_s / 2000);
     EXPECT_NEAR(got.restitution, ref.restitution, 0.005 * ref.restitution) << "v=" << v;
     EXPECT_NEAR(got.duration_s, ref.duration_s, 0.005 * ref.duration_s) << "v=" << v;
-    // the law is dissipative: restitution well below 1 and rising with... falling with speed
-    EXPECT_LT(ref.restitution, 0.95);
+    // the engine's collision is dissipative (restitution well below 1)
+    EXPECT_LT(got.restitution, 0.95);
   }
 }
 
@@ -134,9 +134,12 @@ TEST(DemCollision, LinearSpringLawMatchesRk4) {
     const Measured got = measure(e, v, ov, vr);
     EXPECT_NEAR(got.restitution, ref.restitution, 0.005 * ref.restitution);
     EXPECT_NEAR(got.duration_s, ref.duration_s, 0.005 * ref.duration_s);
-    // analytic linear damped oscillator (no clamp reached for small zeta): e = exp(-zeta pi / sqrt(1 - zeta^2))
-    const double zeta = p.gamma_n / (2 * std::sqrt(meff * p.k_n));
-    EXPECT_NEAR(ref.restitution, std::exp(-zeta * M_PI / std::sqrt(1 - zeta * zeta)), 0.02);
+    // and the engine against the analytic linear damped oscillator (no clamp
+    // reached for small zeta): e = exp(-zeta pi / sqrt(1 - zeta^2)),
+    // t_c = pi / (omega sqrt(1 - zeta^2))
+    const double zeta = p.gamma_n / (2 * std::sqrt(meff * p.k_n)), omega = std::sqrt(p.k_n / meff);
+    EXPECT_NEAR(got.restitution, std::exp(-zeta * M_PI / std::sqrt(1 - zeta * zeta)), 0.02);
+    EXPECT_NEAR(got.duration_s, M_PI / (omega * std::sqrt(1 - zeta * zeta)), 0.02 * got.duration_s);
   }
 }
 
@@ -363,11 +366,9 @@ TEST(DemThreads, BitIdenticalForSameThreadsAndRoundOffAcrossThreads) {
 
 TEST(DemFaults, TooCoarseStepBlowsUpIntoSimulationError) {
   HertzCoulomb::Params p;
-  Engine<HertzCoulomb> e(open_config(1e-5), p);
   ParticleArrays a;
   a.push(0, 0, 0, r1);
   a.push(2 * r1 - 2e-3, 0, 0, r1);  // created deeply overlapping: explosive repulsion
-  e.set_particles(a);
   EngineConfig c = open_config(1e-5);
   c.max_speed = 5;
   Engine<HertzCoulomb> f(c, p);
