@@ -41,7 +41,7 @@ if [ "$demo" -eq 1 ]; then
   # The reduced subsurface swim: one start-up cycle and one measured cycle.
   # The first run prepares its bed (minutes on 2 cores) and caches it.
   demo_scene=scenes/subsurface_swim_reduced.yaml
-  echo "setup.sh: running the main demo: $demo_scene (about 10 minutes on 2 cores the first time)"
+  echo "setup.sh: running the main demo: $demo_scene (about 20 minutes on 2 cores the first time: it pours a bed of ~104k beads)"
   "$build_dir"/scincus run "$demo_scene" --set cycles=2 --out runs/demo
   echo "setup.sh: results in runs/demo (summary.json, series/*.csv)"
   cat runs/demo/summary.json
