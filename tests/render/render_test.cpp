@@ -322,7 +322,7 @@ TEST(Render, CameraDrawsTheLiveBedAndCutsItAway) {
   std::string yaml =
       "name: live_bed\n"
       "world: {dt_s: 1.0e-5, duration_s: 2.0e-5}\n"
-      "robot: {type: segmented, segments: 7, motion: fixed_depth, center_m: [0.3, 0.1, 0.03]}\n"
+      "robot: {type: segmented, segments: 7, motion: fixed_depth, center_m: [0.3, 0.1, 0.04]}\n"  // 1.4 bead diameters above the floor
       "contacts:\n  dem:\n    units: m\n    container: [0.6, 0.2, 0]\n    particles:\n";
   char line[160];
   for (int i = 0; i < 60; ++i)
