@@ -90,6 +90,11 @@ TEST(RftSwim, DynamicAndQuasiStaticAgreeOnSpeed) {
   ASSERT_TRUE(std::isfinite(eta) && std::isfinite(eta_qs)) << s;
   EXPECT_GT(eta_qs, 0.2);
   EXPECT_NEAR(eta, eta_qs, 0.05 * eta_qs) << s;
+  // the speeds themselves: eta on both sides divides by a wavelength from the
+  // same function, the forward speeds do not
+  const double v = json_number(s, "forward_speed_m_s"), v_qs = json_number(s, "rft_forward_speed_m_s");
+  EXPECT_GT(v_qs, 0.0) << s;
+  EXPECT_NEAR(v, v_qs, 0.05 * v_qs) << s;
   EXPECT_LT(json_number(s, "rft_max_relative_force"), 1e-8);
 }
 
