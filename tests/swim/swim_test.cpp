@@ -60,6 +60,13 @@ TEST(Swim, BuriedRobotSwimsTowardItsHeadAndTracksItsJoints) {
   };
   const double start = 0.05 + 0.5;  // relax_s + the start-up cycle at 2 Hz
   EXPECT_GT(x_at(start + 0.5), x_at(start));
+  // The summary's speed and efficiency from the centre-of-mass series itself
+  // (sampled at 100 Hz: the window's ends, 0.55 and 1.05 s, are samples).
+  const double v_series = (x_at(start + 0.5) - x_at(start)) / 0.5;
+  EXPECT_NEAR(v, v_series, 1e-6 + 1e-3 * std::fabs(v_series)) << r.summary;
+  const double lambda = json_number(r.summary, "wavelength_m");
+  EXPECT_NEAR(lambda, 0.3595, 0.01) << "the body wave of the study's gait";
+  EXPECT_NEAR(eta, v_series / (2.0 * lambda), 1e-3 * eta);
 }
 
 TEST(Swim, SurfaceStartStaysOnTopWithinItsHeight) {
