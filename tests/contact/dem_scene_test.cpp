@@ -76,6 +76,31 @@ TEST(DemScenes, CollisionPairAgainstRk4AtSeveralSpeeds) {
   }
 }
 
+TEST(DemScenes, LinearSpringLawThroughTheCollisionScene) {
+  // The other built-in law, chosen in a scene as a user would: the head-on
+  // pair against the analytic damped linear oscillator,
+  // e = exp(-zeta pi / sqrt(1 - zeta^2)), t_c = pi / (omega sqrt(1 - zeta^2)).
+  const std::string dir = temp_dir("linear");
+  std::ifstream in(scene("collision_pair.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string hertz = "law: {type: hertz_coulomb, k: 2.0e5, G_n: 5.0, mu_pp: 0.08, mu_bp: 0.27}";
+  const auto at = yaml.find(hertz);
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, hertz.size(), "law: {type: linear_spring, k_n: 2000, gamma_n: 0.034}");
+  const std::string file = dir + "/linear.yaml";
+  std::ofstream(file) << yaml;
+  const CliRun r = run(file, "--set speed_m_s=0.5", dir, dir + "/cache");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.summary.find("linear_spring"), std::string::npos) << r.summary;
+  const double m1 = demtest::mass(0.00581 / 2), m2 = demtest::mass(0.00593 / 2), meff = m1 * m2 / (m1 + m2);
+  const double zeta = 0.034 / (2 * std::sqrt(meff * 2000)), omega = std::sqrt(2000 / meff);
+  EXPECT_NEAR(number(r.summary, "restitution_coefficient"), std::exp(-zeta * M_PI / std::sqrt(1 - zeta * zeta)), 0.005);
+  EXPECT_NEAR(number(r.summary, "contact_duration_s"), M_PI / (omega * std::sqrt(1 - zeta * zeta)),
+              0.005 * M_PI / omega);
+}
+
 TEST(DemScenes, CollisionWallAgainstRk4AtSeveralSpeeds) {
   const std::string dir = temp_dir("wall");
   const double m = demtest::mass(0.00581 / 2);
