@@ -176,7 +176,7 @@ class Dem : public ContactPlugin {
     apply_inset(0.0);
     engine_->set_bodies(bodies_);
     // a resumed run computes it from the same starting bed, so its summary keeps the key's place
-    if (poured_ && !bodies_.empty()) report_shell(world, "shell_packing_fraction_start");
+    if (poured_ && !bodies_.empty()) report_shell(world, "shell_packing_fraction_start", shell_start_);
 
     sum.set("particles", static_cast<long long>(engine_->count()));
     sum.set("dem_law", engine_->law_description());
@@ -251,7 +251,7 @@ class Dem : public ContactPlugin {
     // the bed around the bodies once it has relaxed, as the gait starts
     if (poured_ && !bodies_.empty() && !shell_reported_ && world.gait().present &&
         world.time_s() >= world.gait().start_s - 0.5 * world.dt_s()) {
-      report_shell(world, "shell_packing_fraction_relaxed");
+      report_shell(world, "shell_packing_fraction_relaxed", shell_relaxed_);
       shell_reported_ = true;
     }
     collect_bodies(world);
@@ -515,16 +515,7 @@ class Dem : public ContactPlugin {
                     grow_s_, gait.start_s);
       throw p_.error("grow_s", msg);
     }
-    ParticleArrays a = engine_->particles(), kept;
-    int removed = 0;
-    double deepest = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      double dmin = std::numeric_limits<double>::infinity();
-      for (const BodyState& b : bodies_) dmin = std::min(dmin, body_distance(b, a.x[i], a.y[i], a.z[i]));
-      if (dmin < 0) { ++removed; continue; }
-      deepest = std::max(deepest, a.radius[i] - dmin);
-      kept.push(a.x[i], a.y[i], a.z[i], a.radius[i], a.vx[i], a.vy[i], a.vz[i], a.wx[i], a.wy[i], a.wz[i]);
-    }
+    const double deepest = remove_particles_in_bodies(world, /*every_overlap=*/false);
     for (const BodyState& b : bodies_) {
       const double thinnest = b.shape == 0 ? b.radius
                               : b.shape == 1 ? std::min({b.half[0], b.half[1], b.half[2]})
@@ -534,8 +525,6 @@ class Dem : public ContactPlugin {
                                     "them (use insertion: remove)");
     }
     inset0_m_ = deepest;
-    if (removed > 0) engine_->set_particles(kept);
-    world.summary().set("dem_particles_removed_for_bodies", static_cast<long long>(removed));
     world.summary().set("dem_body_inset_start_m", inset0_m_);
   }
 
@@ -557,7 +546,7 @@ class Dem : public ContactPlugin {
 
   // Solid fraction of the bed in a shell one mean diameter thick around the
   // bodies (at their full size), beside the bed's own packing fraction.
-  void report_shell(World& world, const char* key) {
+  void report_shell(World& world, const char* key, double& value) {
     const ParticleArrays p = engine_->particles();
     long long points = 0;
     double solid = 0;
@@ -568,31 +557,28 @@ class Dem : public ContactPlugin {
       points += s.points;
       solid += s.solid_fraction * s.points;
     }
-    const double f = points > 0 ? solid / points : NAN;
-    (std::string(key) == "shell_packing_fraction_start" ? shell_start_ : shell_relaxed_) = f;
-    world.summary().set(key, f);
+    value = points > 0 ? solid / points : NAN;
+    world.summary().set(key, value);
   }
 
-  void remove_overlapping(World& world) {
+  void remove_overlapping(World& world) { remove_particles_in_bodies(world, /*every_overlap=*/true); }
+
+  // Removes every particle that overlaps a body (every_overlap) or whose
+  // centre lies inside one; returns the deepest overlap among those kept.
+  double remove_particles_in_bodies(World& world, bool every_overlap) {
     ParticleArrays a = engine_->particles(), kept;
     int removed = 0;
+    double deepest = 0;
     for (std::size_t i = 0; i < a.size(); ++i) {
-      bool inside = false;
-      for (const BodyState& b : bodies_) {
-        double m[9];
-        dem::detail::quat_to_matrix(b.q, m);
-        const double rel[3] = {a.x[i] - b.pos[0], a.y[i] - b.pos[1], a.z[i] - b.pos[2]};
-        const double pl[3] = {m[0] * rel[0] + m[3] * rel[1] + m[6] * rel[2],
-                              m[1] * rel[0] + m[4] * rel[1] + m[7] * rel[2],
-                              m[2] * rel[0] + m[5] * rel[1] + m[8] * rel[2]};
-        double n[3];
-        if (dem::detail::shape_distance(b, pl, n) < a.radius[i]) { inside = true; break; }
-      }
-      if (inside) { ++removed; continue; }
+      double dmin = std::numeric_limits<double>::infinity();
+      for (const BodyState& b : bodies_) dmin = std::min(dmin, body_distance(b, a.x[i], a.y[i], a.z[i]));
+      if (dmin < (every_overlap ? a.radius[i] : 0.0)) { ++removed; continue; }
+      deepest = std::max(deepest, a.radius[i] - dmin);
       kept.push(a.x[i], a.y[i], a.z[i], a.radius[i], a.vx[i], a.vy[i], a.vz[i], a.wx[i], a.wy[i], a.wz[i]);
     }
     if (removed > 0) engine_->set_particles(kept);
     world.summary().set("dem_particles_removed_for_bodies", static_cast<long long>(removed));
+    return deepest;
   }
 
   void update_view() {

@@ -285,12 +285,7 @@ class Engine final : public EngineBase {
   void set_container(const Container& c) override {
     cfg_.container = c;
     need_rebuild_ = true;
-    if (history_)
-      for (int s = 0; s < 6; ++s)
-        for (auto& v : wall_xi_[s]) {
-          if (!wall_on(s)) v.clear();
-          else if (static_cast<int>(v.size()) != n_) v.assign(n_, 0.0);
-        }
+    size_wall_history();
   }
   int count() const override { return n_; }
   double time_s() const override { return time_; }
@@ -310,9 +305,7 @@ class Engine final : public EngineBase {
     // A new particle set starts without contact history.
     for (auto& l : lists_) { l.hx.clear(); l.hy.clear(); l.hz.clear(); }
     for (auto& w : wall_xi_) for (auto& c : w) c.clear();
-    if (history_)
-      for (int s = 0; s < 6; ++s)
-        if (wall_on(s)) for (auto& c : wall_xi_[s]) c.assign(n_, 0.0);
+    size_wall_history();
     carry_pending_ = false;
     tmp_.resize(n_);
     perm_.resize(n_);
@@ -640,16 +633,32 @@ class Engine final : public EngineBase {
   // current memory order), counting-sorted by the smaller id.
   void gather_pair_history() {
     scratch_carry_.clear();
+    for_each_pair_xi([&](const PairXi& e) { scratch_carry_.push_back(e); });
+    index_pair_history();
+  }
+
+  // Calls put(PairXi) for each touching pair of the lists in use, keyed by
+  // ids (smaller first, xi of that particle relative to the other).
+  template <class Put>
+  void for_each_pair_xi(Put&& put) const {
     for (const auto& L : lists_) {
       if (L.hx.size() != L.i.size()) continue;
       for (std::size_t k = 0; k < L.i.size(); ++k) {
         if (L.hx[k] == 0 && L.hy[k] == 0 && L.hz[k] == 0) continue;
         const std::int32_t ia = id_[L.i[k]], ib = id_[L.j[k]];
-        if (ia < ib) scratch_carry_.push_back({ia, ib, {L.hx[k], L.hy[k], L.hz[k]}});
-        else scratch_carry_.push_back({ib, ia, {-L.hx[k], -L.hy[k], -L.hz[k]}});
+        if (ia < ib) put(PairXi{ia, ib, {L.hx[k], L.hy[k], L.hz[k]}});
+        else put(PairXi{ib, ia, {-L.hx[k], -L.hy[k], -L.hz[k]}});
       }
     }
-    index_pair_history();
+  }
+
+  // The wall histories of the walls that are on, one entry per particle.
+  void size_wall_history() {
+    for (int s = 0; s < 6; ++s)
+      for (auto& v : wall_xi_[s]) {
+        if (!history_ || !wall_on(s)) v.clear();
+        else if (static_cast<int>(v.size()) != n_) v.assign(n_, 0.0);
+      }
   }
 
   // Counting sort of scratch_carry_ by `a` into carry_ / carry_start_.
@@ -689,21 +698,13 @@ class Engine final : public EngineBase {
   void save_history(StateWriter& out) const {
     std::vector<std::int32_t> ab;
     std::vector<double> xi;
-    auto put = [&](std::int32_t a, std::int32_t b, double x, double y, double z) {
-      ab.push_back(a); ab.push_back(b); xi.push_back(x); xi.push_back(y); xi.push_back(z);
+    auto put = [&](const PairXi& e) {
+      ab.push_back(e.a); ab.push_back(e.b); xi.insert(xi.end(), e.xi, e.xi + 3);
     };
     if (carry_pending_) {
-      for (const auto& e : carry_) put(e.a, e.b, e.xi[0], e.xi[1], e.xi[2]);
+      for (const auto& e : carry_) put(e);
     } else {
-      for (const auto& L : lists_) {
-        if (L.hx.size() != L.i.size()) continue;
-        for (std::size_t k = 0; k < L.i.size(); ++k) {
-          if (L.hx[k] == 0 && L.hy[k] == 0 && L.hz[k] == 0) continue;
-          const std::int32_t ia = id_[L.i[k]], ib = id_[L.j[k]];
-          if (ia < ib) put(ia, ib, L.hx[k], L.hy[k], L.hz[k]);
-          else put(ib, ia, -L.hx[k], -L.hy[k], -L.hz[k]);
-        }
-      }
+      for_each_pair_xi(put);
     }
     out.vector(ab);
     out.vector(xi);
