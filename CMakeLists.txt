@@ -31,6 +31,9 @@ set(SCINCUS_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/scincus/plugins)
 include(cmake/ScincusPlugin.cmake)
 
 add_subdirectory(kernel)
+add_subdirectory(locomotion)
+add_subdirectory(lua)
+add_subdirectory(app)
 
 # Every plugin folder with a CMakeLists.txt is built: built-in plugins take the
 # same path as a third-party one.

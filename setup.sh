@@ -16,7 +16,7 @@ while [ $# -gt 0 ]; do
   shift
 done
 
-# slurmctld slurmd slurm-client munge: the single-node Slurm of tests/slurm/
+# slurmctld slurmd slurm-client munge: the single-node Slurm of lua/sweep/tests/
 # (sweeps on a cluster, README.md).
 packages=(cmake g++ make pkg-config libbullet-dev libeigen3-dev libyaml-cpp-dev liblua5.4-dev lua5.4
   libimgui-dev libosmesa6-dev libstb-dev libpng-dev libgtest-dev ffmpeg gnuplot-nox python3

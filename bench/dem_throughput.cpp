@@ -27,8 +27,8 @@
 
 #include "contact/dem/include/scincus/dem/bed.h"
 #include "contact/dem/include/scincus/dem/engine.h"
-#include "contact/hertz_coulomb/hertz_coulomb.h"
-#include "contact/linear_spring/linear_spring.h"
+#include "dem_law/hertz_coulomb/hertz_coulomb.h"
+#include "dem_law/linear_spring/linear_spring.h"
 #include "lammps_data.h"
 
 using namespace scincus::dem;

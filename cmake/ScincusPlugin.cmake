@@ -17,6 +17,8 @@ function(scincus_add_plugin name)
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SCINCUS_PLUGIN_OUTPUT_DIR})
   endif()
   if(DEFINED SCINCUS_PLUGIN_INSTALL_DIR)
+    # Installed in lib/scincus/plugins: the SDK's libraries are two folders up.
+    set_target_properties(${target} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
     install(TARGETS ${target} LIBRARY DESTINATION ${SCINCUS_PLUGIN_INSTALL_DIR})
   endif()
 endfunction()

@@ -13,10 +13,12 @@ endif()
 set(SCINCUS_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer -g)
 
-file(GLOB FUZZ_KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/kernel/src/*.cpp)
+file(GLOB FUZZ_KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/kernel/src/*.cpp
+  ${CMAKE_SOURCE_DIR}/locomotion/src/*.cpp ${CMAKE_SOURCE_DIR}/lua/src/*.cpp ${CMAKE_SOURCE_DIR}/lua/sweep/*.cpp)
 add_library(scincus_fuzz_kernel STATIC ${FUZZ_KERNEL_SOURCES})
 target_include_directories(scincus_fuzz_kernel PUBLIC
-  ${CMAKE_SOURCE_DIR}/kernel/include ${CMAKE_SOURCE_DIR}/kernel/src)
+  ${CMAKE_SOURCE_DIR}/kernel/include ${CMAKE_SOURCE_DIR}/kernel/src ${CMAKE_SOURCE_DIR}/locomotion/include
+  ${CMAKE_SOURCE_DIR}/lua/include ${CMAKE_SOURCE_DIR}/lua/src ${CMAKE_SOURCE_DIR}/lua/sweep)
 target_link_libraries(scincus_fuzz_kernel PUBLIC Eigen3::Eigen PkgConfig::BULLET yaml-cpp PkgConfig::LUA
   OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
 target_compile_definitions(scincus_fuzz_kernel PRIVATE

@@ -1,6 +1,6 @@
 #pragma once
 // What each fuzz target does with one input, shared with the regression
-// tests under tests/fuzz_regressions/ so that a saved input goes through
+// tests under fuzz/tests/ so that a saved input goes through
 // exactly the fuzzer's path.
 //
 // Every function returns the clean error the input got ("" when it was
@@ -27,10 +27,10 @@
 // neither the fuzz targets' nor the tests' include path by these names.
 #include "../kernel/src/checkpoint.h"
 #include "../kernel/src/expression.h"
-#include "../kernel/src/lua_script.h"
+#include "scincus/lua/script.h"
 #include "../plugins/contact/dem/include/scincus/dem/bed.h"
 #include "../plugins/contact/dem/include/scincus/dem/engine.h"
-#include "../plugins/contact/hertz_coulomb/hertz_coulomb.h"
+#include "../plugins/dem_law/hertz_coulomb/hertz_coulomb.h"
 #include "scincus/error.h"
 #include "scincus/registry.h"
 #include "scincus/scene.h"

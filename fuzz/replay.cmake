@@ -9,7 +9,7 @@ foreach(name ${SCINCUS_FUZZ_REPLAY_TARGETS})
   add_executable(${name}_replay ${CMAKE_SOURCE_DIR}/fuzz/${name}.cpp ${CMAKE_SOURCE_DIR}/fuzz/replay_main.cpp)
   target_include_directories(${name}_replay PRIVATE ${CMAKE_SOURCE_DIR}/fuzz ${CMAKE_SOURCE_DIR}/plugins
     ${CMAKE_SOURCE_DIR}/plugins/contact/dem/include ${CMAKE_SOURCE_DIR}/kernel/src)
-  target_link_libraries(${name}_replay PRIVATE scincus OpenMP::OpenMP_CXX)
+  target_link_libraries(${name}_replay PRIVATE scincus scincus_lua OpenMP::OpenMP_CXX)
   target_compile_definitions(${name}_replay PRIVATE SCINCUS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SCINCUS_PLUGIN_OUTPUT_DIR="${SCINCUS_PLUGIN_OUTPUT_DIR}")
   set_target_properties(${name}_replay PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)

@@ -1,10 +1,12 @@
+# The kernel: world, run loop, registry and plugin loading, parameters,
+# scenes and expressions, outputs (series, summary, checkpoint), errors.
 file(GLOB KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(scincus SHARED ${KERNEL_SOURCES})
 target_include_directories(scincus PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(scincus PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::BULLET yaml-cpp PkgConfig::LUA OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
+  PRIVATE PkgConfig::BULLET yaml-cpp OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
 target_compile_definitions(scincus PRIVATE
   SCINCUS_BUILD_PLUGIN_DIR="${SCINCUS_PLUGIN_OUTPUT_DIR}"
   SCINCUS_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${SCINCUS_PLUGIN_INSTALL_DIR}"
@@ -12,12 +14,3 @@ target_compile_definitions(scincus PRIVATE
 set_target_properties(scincus PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 install(TARGETS scincus EXPORT ScincusTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/scincus DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-
-file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
-add_executable(scincus_app ${APP_SOURCES})
-set_target_properties(scincus_app PROPERTIES OUTPUT_NAME scincus
-  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_link_libraries(scincus_app PRIVATE scincus)
-# The installed program finds the kernel library wherever the prefix is moved.
-set_target_properties(scincus_app PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-install(TARGETS scincus_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,9 +1,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test executable per *_test.cpp under tests/<area>/, each linking the
-# kernel. Plugins are found through SCINCUS_PLUGIN_PATH, exactly as a user's.
-file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# Every module keeps its tests beside it, in a tests/ folder: kernel/tests,
+# lua/tests, lua/sweep/tests, locomotion/tests, plugins/<kind>/<name>/tests,
+# fuzz/tests. This folder holds only what they share (test_util.h). One test
+# executable per *_test.cpp, each linking the kernel; plugins are found
+# through SCINCUS_PLUGIN_PATH, exactly as a user's.
+set(TEST_SOURCES "")
+foreach(pattern kernel/tests lua/tests lua/sweep/tests locomotion/tests plugins/*/*/tests fuzz/tests)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${pattern}/*_test.cpp)
+  list(APPEND TEST_SOURCES ${sources})
+endforeach()
+list(SORT TEST_SOURCES)
 # Executables whose tests take long (they start daemons, pour beds or run
 # real scenes): labelled `slow`; every other test is labelled `fast`, the
 # selection the sanitizer build runs in CI (`ctest -L fast`).
@@ -15,8 +23,10 @@ foreach(src ${TEST_SOURCES})
   get_filename_component(test_dir ${src} DIRECTORY)
   file(GLOB test_helpers ${test_dir}/*_helpers.cpp)
   add_executable(${test_name} ${src} ${test_helpers})
-  target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/plugins)
-  target_link_libraries(${test_name} PRIVATE scincus GTest::gtest_main OpenMP::OpenMP_CXX)
+  target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${test_dir} ${CMAKE_SOURCE_DIR}/plugins
+    ${CMAKE_SOURCE_DIR})
+  target_link_libraries(${test_name} PRIVATE scincus scincus_locomotion scincus_lua scincus_rft_core
+    GTest::gtest_main OpenMP::OpenMP_CXX)
   target_compile_definitions(${test_name} PRIVATE
     SCINCUS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SCINCUS_BINARY_DIR="${CMAKE_BINARY_DIR}"
@@ -35,12 +45,12 @@ foreach(src ${TEST_SOURCES})
 endforeach()
 
 # Test-only plugin libraries (a library built for another SDK version, a
-# plugin returning NaN): tests/plugins/<name>/ with their own CMakeLists.
-file(GLOB TEST_PLUGIN_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*)
+# plugin returning NaN): kernel/tests/plugins/<name>/ with their own CMakeLists.
+file(GLOB TEST_PLUGIN_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/kernel/tests/plugins/*)
 foreach(dir ${TEST_PLUGIN_DIRS})
   if(EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
     get_filename_component(plugin_name ${dir} NAME)
+    add_subdirectory(${dir} ${CMAKE_CURRENT_BINARY_DIR}/test_plugins_build/${plugin_name})
     if(TARGET scincus_test_${plugin_name})
       list(APPEND TEST_PLUGIN_TARGETS scincus_test_${plugin_name})
     endif()

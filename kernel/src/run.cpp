@@ -12,7 +12,6 @@
 #include <cstring>
 
 #include "checkpoint.h"
-#include "run_control.h"
 #include "scincus/error.h"
 #include "scincus/scene.h"
 #include "scincus/version.h"

@@ -1,6 +1,6 @@
 #include "scincus/summary.h"
 
-#include "json_text.h"
+#include "scincus/json_text.h"
 
 #include <cmath>
 #include <cstdio>

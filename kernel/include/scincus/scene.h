@@ -100,4 +100,11 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
 using StepObserver = std::function<void(double t_s, double duration_s)>;
 void set_step_observer(StepObserver observer);
 
+/// Asks the running scene to stop before its next step, as a signal does
+/// (checkpoint and outputs written). Async-signal-safe: a SIGINT/SIGTERM
+/// handler calls it.
+void request_stop();
+/// How many stops were asked so far (a second signal kills at once).
+int stop_requests();
+
 }  // namespace scincus

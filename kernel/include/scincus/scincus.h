@@ -10,4 +10,3 @@
 #include "scincus/summary.h"
 #include "scincus/version.h"
 #include "scincus/world.h"
-#include "scincus/swim.h"

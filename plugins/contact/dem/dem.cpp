@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <scincus/locomotion/swim.h>
 #include <scincus/scincus.h>
 #include <sstream>
 

@@ -3,7 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <scincus/swim.h>
+#include <scincus/locomotion/swim.h>
 #include <stdexcept>
 
 namespace scincus::rft {

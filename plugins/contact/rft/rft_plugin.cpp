@@ -1,9 +1,5 @@
 #include "rft_plugin.h"
 
-#include "gait/traveling_wave/traveling_wave.h"
-
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,47 +8,10 @@
 namespace scincus::rft {
 
 namespace {
-bool file_exists(const std::string& path) {
-  struct stat st;
-  return !path.empty() && stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
-}
-std::string dir_of(const std::string& path) {
-  auto slash = path.rfind('/');
-  return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
-}
 int pieces(double extent, double max_piece) {
   return std::max(1, static_cast<int>(std::ceil(extent / max_piece - 1e-9)));
 }
 }  // namespace
-
-Medium load_medium_param(const ParamSet& p, const std::string& key) {
-  const std::string& name = p.string(key);
-  std::vector<std::string> tries;
-  if (!name.empty() && name[0] == '/') {
-    tries.push_back(name);
-  } else {
-    tries.push_back(name);
-    const std::string scene_file = p.location_of(key).file.empty() ? p.location.file : p.location_of(key).file;
-    if (!scene_file.empty() && scene_file != "--set") {
-      const std::string d = dir_of(scene_file);
-      tries.push_back(d + "/" + name);
-      tries.push_back(d + "/../" + name);
-    }
-#ifdef SCINCUS_SOURCE_DIR
-    tries.push_back(std::string(SCINCUS_SOURCE_DIR) + "/" + name);
-#endif
-  }
-  for (const auto& t : tries) {
-    if (!file_exists(t)) continue;
-    try {
-      return load_medium(t);
-    } catch (const std::exception& e) {
-      throw p.error(key, std::string("bad RFT medium file: ") + e.what());
-    }
-  }
-  throw p.error(key, "RFT medium file '" + name + "' not found (looked in the current folder, next to the scene "
-                     "and in its parent folder)");
-}
 
 double shape_height_m(const Shape& s) {
   switch (s.kind) {
@@ -379,86 +338,6 @@ void RftContact::apply_forces(World& world) {
 
 void RftContact::finish(World& world) { world.summary().set("rft_max_body_force_N", max_force_N_); }
 
-// ---------------------------------------------------------------- prediction
-
-std::vector<ParamDecl> prediction_param_decls() {
-  return {
-      string_param("medium", "media/study_beads_rft.yaml", "RFT medium file with an in-plane (`plane`) law").path(PathUse::Read),
-      int_param("segments", 0,
-                "segments of the predicted body (0: the robot's; more than the robot's, e.g. 240: the smooth "
-                "limit, beta0 then calibrated for it from the gait's A/lambda)")
-          .range(0, 100000),
-      int_param("elements_per_segment", 8, "elements per segment (bodies of 48+ segments: a quarter, at least 1)")
-          .range(1, 1000),
-      int_param("steps_per_cycle", 32, "RK4 steps over the cycle").range(4, 100000),
-      bool_param("end_caps", true, "the half discs (width/2) at the head and tail are elements too"),
-      real_param("tolerance", 1e-9, "1", "Newton tolerance on the scaled net force and torque").above(0),
-  };
-}
-
-void RftPrediction::setup(World& world) {
-  const Medium medium = load_medium_param(p_, "medium");
-  if (!medium.has_plane) throw p_.error("medium", "medium '" + medium.path + "' has no `plane` law");
-  const RobotInfo& robot = world.robot();
-  const GaitInfo& gait = world.gait();
-  if (robot.segments.empty()) throw p_.error("type", "rft_prediction needs a robot");
-  if (!gait.present || !(gait.frequency_hz > 0))
-    throw p_.error("type", "rft_prediction needs a travelling-wave gait (frequency, wavelengths, amplitude)");
-  ChainBody body;
-  body.segments = static_cast<int>(robot.segments.size());
-  body.length_m = robot.length_m;
-  body.width_m = robot.width_m;
-  body.end_caps = p_.boolean("end_caps");
-  body.elements_per_segment = static_cast<int>(p_.integer("elements_per_segment"));
-  WaveGait wave;
-  wave.amplitude_rad = gait.amplitude_rad;
-  const int n = static_cast<int>(p_.integer("segments"));
-  if (n > 0 && n != body.segments) {
-    // Another body than the robot (the smooth limit): the same A/lambda.
-    if (!(gait.A_over_lambda > 0))
-      throw p_.error("segments", "predicting another segment count needs a gait calibrated from A_over_lambda");
-    try {
-      wave.amplitude_rad = gait::calibrate_amplitude_rad(gait.A_over_lambda, n, gait.wavelengths_on_body);
-    } catch (const std::domain_error& e) {
-      throw p_.error("segments", e.what());
-    }
-    body.segments = n;
-  }
-  if (body.segments >= 48) body.elements_per_segment = std::max(1, body.elements_per_segment / 4);
-  wave.wavelengths = gait.wavelengths_on_body;
-  wave.frequency_hz = gait.frequency_hz;
-  QsOptions o;
-  o.steps_per_cycle = static_cast<int>(p_.integer("steps_per_cycle"));
-  o.tolerance = p_.real("tolerance");
-  auto t0 = std::chrono::steady_clock::now();
-  try {
-    result_ = QuasiStaticSwimmer(body, wave, medium.plane, o).solve_cycle();
-  } catch (const std::exception& e) {
-    throw p_.error("medium", e.what());
-  }
-  wall_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  segments_ = body.segments;
-  amplitude_ = wave.amplitude_rad;
-  done_ = true;
-}
-
-void RftPrediction::finish(World& world) {
-  if (!done_) return;
-  Summary& s = world.summary();
-  s.set("rft_forward_speed_m_s", result_.forward_speed_m_s);
-  s.set("rft_wavelength_m", result_.wavelength_m);
-  s.set("rft_wave_speed_m_s", result_.wave_speed_m_s);
-  s.set("rft_wave_efficiency", result_.wave_efficiency);
-  s.set("rft_body_lengths_per_cycle", result_.body_lengths_per_cycle);
-  s.set("rft_A_over_lambda", result_.A_over_lambda);
-  s.set("rft_max_relative_force", result_.max_relative_force);
-  s.set("rft_max_relative_torque", result_.max_relative_torque);
-  s.set("rft_converged", result_.converged);
-  s.set("rft_solve_wall_s", wall_s_);
-  s.set("rft_segments", static_cast<long long>(segments_));
-  s.set("rft_amplitude_rad", amplitude_);
-}
-
 }  // namespace scincus::rft
 
 SCINCUS_PLUGIN_LIBRARY(rft) {
@@ -468,9 +347,4 @@ SCINCUS_PLUGIN_LIBRARY(rft) {
       "granular resistive force theory on World bodies: in-plane law (subsurface) or 3D surface law",
       rft::contact_param_decls(),
       [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<rft::RftContact>(p); }});
-  registry.add(PluginInfo{
-      kind::kSensor, "rft_prediction", "1.0",
-      "quasi-static RFT prediction (speed, wave efficiency) for the scene's robot and travelling-wave gait",
-      rft::prediction_param_decls(),
-      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<rft::RftPrediction>(p); }});
 }

@@ -1,24 +1,17 @@
 #pragma once
-// The plugins of the rft library: the `rft` contact plugin (resistive forces
-// on World bodies) and the `rft_prediction` sensor (the quasi-static RFT
-// prediction for the scene's robot and gait).
+// The `rft` contact plugin: resistive forces on World bodies (the
+// `rft_prediction` sensor, plugins/sensor/rft_prediction, uses the same laws).
 #include <scincus/scincus.h>
 
 #include <string>
 #include <vector>
 
-#include "medium.h"
+#include "medium_param.h"
 #include "quasi_static.h"
 
 namespace scincus::rft {
 
-/// A medium file named in a scene: absolute, or relative to the current
-/// folder, the scene's folder, or the scene folder's parent (so scenes/x.yaml
-/// may say `media/y.yaml`), or the source tree. Throws InputError at the key.
-Medium load_medium_param(const ParamSet& p, const std::string& key);
-
 std::vector<ParamDecl> contact_param_decls();
-std::vector<ParamDecl> prediction_param_decls();
 
 /// One RFT element of a body, in the body's own frame.
 struct BodyElement {
@@ -65,24 +58,6 @@ class RftContact : public ContactPlugin {
   bool depth_linear_ = false;
   std::vector<BodyModel> bodies_;
   double max_force_N_ = 0.0;  // largest force on one body so far (summary)
-};
-
-/// The quasi-static prediction for the scene's robot and travelling-wave
-/// gait, in the summary beside whatever the scene's contacts give.
-class RftPrediction : public SensorPlugin {
- public:
-  explicit RftPrediction(const ParamSet& p) : p_(p) {}
-  void setup(World& world) override;
-  void sample(World&) override {}
-  void finish(World& world) override;
-
- private:
-  ParamSet p_;
-  QsResult result_;
-  bool done_ = false;
-  double wall_s_ = 0.0;
-  int segments_ = 0;
-  double amplitude_ = 0.0;
 };
 
 }  // namespace scincus::rft

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "gait/traveling_wave/traveling_wave.h"
+#include <scincus/locomotion/wave_shape.h>
 #include "medium.h"
 #include "quasi_static.h"
 
@@ -162,7 +162,7 @@ QuasiStaticSwimmer make(const Args& a, const Medium& m, int n, double beta0) {
 
 void bench(const Args& a, const Medium& m) {
   const int n = a.segments.empty() || a.segments[0] == 0 ? 7 : a.segments[0];
-  const double beta0 = gait::calibrate_amplitude_rad(0.2, n, 1.0);
+  const double beta0 = calibrate_amplitude_rad(0.2, n, 1.0);
   // One prediction: the median of 21 solves.
   std::vector<double> times;
   double eta = 0;
@@ -224,7 +224,7 @@ int main(int argc, char** argv) {
       c.segments = c.smooth ? kSmoothSegments : n;
       try {
         c.beta0 = a.amplitude_rad > 0 ? a.amplitude_rad
-                                      : gait::calibrate_amplitude_rad(a.A_over_lambda, c.segments, a.wavelengths);
+                                      : calibrate_amplitude_rad(a.A_over_lambda, c.segments, a.wavelengths);
       } catch (const std::domain_error& e) {
         std::fprintf(stderr, "scincus rft-solve: %s\n", e.what());
         return 2;

@@ -1,1 +1,1 @@
-scincus_add_plugin(traveling_wave SOURCES traveling_wave.cpp register.cpp)
+scincus_add_plugin(traveling_wave SOURCES traveling_wave.cpp register.cpp LIBRARIES scincus_locomotion)

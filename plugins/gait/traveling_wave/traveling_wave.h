@@ -15,18 +15,6 @@ struct TravelingWaveParams {
   double start_s = 0.0;           // joints held straight until then (a bed relaxes around the body)
 };
 
-/// beta0 such that the chain's prescribed shape has the target A/lambda,
-/// averaged over one cycle (the study calibrated by filming the robot on a
-/// rigid surface). Throws std::domain_error if the target cannot be reached.
-double calibrate_amplitude_rad(double A_over_lambda, int segments, double wavelengths);
-
-/// A/lambda of the prescribed shape for amplitude beta0, averaged over a cycle.
-double prescribed_A_over_lambda(double amplitude_rad, int segments, double wavelengths);
-
-/// The joint angles (unramped) at phase 2 pi f t.
-void wave_angles_rad(double amplitude_rad, double wavelengths, int segments, double phase_rad,
-                     std::vector<double>& angles_rad);
-
 class TravelingWave : public GaitPlugin {
  public:
   explicit TravelingWave(const TravelingWaveParams& params, ParamSet source)

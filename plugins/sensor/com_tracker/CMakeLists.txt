@@ -1,0 +1,1 @@
+scincus_add_plugin(com_tracker SOURCES com_tracker.cpp LIBRARIES scincus_locomotion)

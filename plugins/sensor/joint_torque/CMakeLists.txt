@@ -1,0 +1,1 @@
+scincus_add_plugin(joint_torque SOURCES joint_torque.cpp LIBRARIES scincus_locomotion)

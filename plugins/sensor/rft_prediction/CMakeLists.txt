@@ -1,0 +1,2 @@
+scincus_add_plugin(rft_prediction SOURCES rft_prediction.cpp LIBRARIES scincus_rft_core)
+target_include_directories(scincus_rft_prediction PRIVATE ${CMAKE_SOURCE_DIR}/plugins)

@@ -1,0 +1,1 @@
+scincus_add_plugin(segment_forces SOURCES segment_forces.cpp LIBRARIES scincus_locomotion)

@@ -1,0 +1,1 @@
+scincus_add_plugin(swim_summary SOURCES swim_summary.cpp LIBRARIES scincus_locomotion)

@@ -1,1 +1,0 @@
-scincus_add_plugin(joint_torque SOURCES joint_torque.cpp)

@@ -1,1 +1,0 @@
-scincus_add_plugin(segment_forces SOURCES segment_forces.cpp)
