@@ -1,4 +1,4 @@
-// The measures of issue 14 on synthetic inputs (scincus/locomotion/swim.h): the torque's
+// The swim and torque measures on synthetic inputs (scincus/locomotion/swim.h): the torque's
 // Fourier component at the gait frequency and what it leaves (a sine with a
 // few one-sample spikes gives the sine's amplitude, which the half-range
 // does not), the per-cycle standard error, and the gap between a robot

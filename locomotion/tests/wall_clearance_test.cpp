@@ -1,4 +1,4 @@
-// Wall clearance through the command line (issue 14): a robot near a wall of
+// Wall clearance through the command line: a robot near a wall of
 // a DEM container holding one explicit bead (no bed to pour: fast). The swim
 // summary reports the closest approach and warns under 5 bead diameters; the
 // dem plugin refuses a start within 1 bead diameter of a wall and warns

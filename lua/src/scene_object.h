@@ -18,7 +18,7 @@ inline constexpr const char* kSceneMeta = "scincus.Scene";
 
 // A scene as the script sees it: the file plus the assignments made to it.
 // Every changed scene is built afresh from the file and the assignments, never
-// by copying a Scene (which would share YAML nodes with its source).
+// by copying a Scene: each is rebuilt from the file and the assignments.
 struct SceneBox {
   std::unique_ptr<Scene> scene;
   std::string path;                  // as loaded (children of a sweep load it again)

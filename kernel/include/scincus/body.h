@@ -2,6 +2,7 @@
 // Bodies and joints as plain descriptions and small handles. Plugins never
 // see the multibody backend: they describe bodies, then push on them and read
 // them through World.
+#include "scincus/export.h"
 #include <cstdint>
 #include <string>
 
@@ -9,14 +10,14 @@
 
 namespace scincus {
 
-struct BodyHandle {
+struct SCINCUS_API BodyHandle {
   std::int32_t index = -1;
   bool valid() const { return index >= 0; }
   bool operator==(const BodyHandle& o) const { return index == o.index; }
   bool operator!=(const BodyHandle& o) const { return index != o.index; }
 };
 
-struct JointHandle {
+struct SCINCUS_API JointHandle {
   std::int32_t index = -1;
   bool valid() const { return index >= 0; }
 };
@@ -24,14 +25,14 @@ struct JointHandle {
 enum class ShapeKind {
   Sphere,
   Box,
-  // The robot segment of model.md §3: a vertical prism whose plan is a
+  // The robot segment of docs/model.md §3: a vertical prism whose plan is a
   // rectangle `length_m` x `width_m` (along body x, y) closed by a half disc of
   // diameter `width_m` at each end, `height_m` tall (body z).
   SegmentPrism,
 };
 
 /// A body's shape in its own frame (origin at the centre of mass).
-struct Shape {
+struct SCINCUS_API Shape {
   ShapeKind kind = ShapeKind::Sphere;
   double radius_m = 0.01;                  // Sphere
   Vec3 half_extents_m = Vec3(0.01, 0.01, 0.01);  // Box
@@ -44,7 +45,7 @@ struct Shape {
 /// fixed_depth (x, y, yaw), free_heave (x, y, z, yaw), free (all six).
 enum class MotionMode { FixedDepth, FreeHeave, Free };
 
-struct BodyDesc {
+struct SCINCUS_API BodyDesc {
   std::string name;
   Shape shape;
   double mass_kg = 1.0;
@@ -59,7 +60,7 @@ struct BodyDesc {
   int group = 0;                 // bodies of one group (one robot) share a number
 };
 
-struct RevoluteJointDesc {
+struct SCINCUS_API RevoluteJointDesc {
   BodyHandle parent;           // nearer the head
   BodyHandle child;
   Vec3 pivot_in_parent_m = Vec3::Zero();
@@ -69,7 +70,7 @@ struct RevoluteJointDesc {
 };
 
 /// A static, infinite rigid plane (a floor): n . x = offset.
-struct RigidPlaneDesc {
+struct SCINCUS_API RigidPlaneDesc {
   Vec3 normal = Vec3::UnitZ();
   double offset_m = 0.0;
   double friction = 0.5;

@@ -1,11 +1,12 @@
 #pragma once
+#include "scincus/export.h"
 #include <stdexcept>
 #include <string>
 
 namespace scincus {
 
 /// Where a value came from: a scene file position, or a command-line --set.
-struct SourceLocation {
+struct SCINCUS_API SourceLocation {
   std::string file;  // scene path, or "--set"
   int line = 0;      // 1-based; 0 when unknown
   int column = 0;    // 1-based; 0 when unknown
@@ -14,7 +15,7 @@ struct SourceLocation {
 
 /// Bad input: scene, script, plugin, command line. Exit code 2.
 /// what() reads `file:line:column: key: message`.
-class InputError : public std::runtime_error {
+class SCINCUS_API InputError : public std::runtime_error {
  public:
   InputError(SourceLocation where, std::string key, std::string message);
   explicit InputError(std::string message);  // no location (command line, plugin loading)
@@ -30,7 +31,7 @@ class InputError : public std::runtime_error {
 
 /// The simulation itself failed: instability, NaN, a body left the domain,
 /// a plugin threw mid-run. Exit code 3.
-class SimulationError : public std::runtime_error {
+class SCINCUS_API SimulationError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

@@ -1,6 +1,7 @@
 #pragma once
 // Vector types of the SDK. Eigen is part of the public interface: plugins get
 // the same fixed-size value types the kernel uses, with no conversions.
+#include "scincus/export.h"
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -9,7 +10,7 @@ using Vec3 = Eigen::Vector3d;
 using Quat = Eigen::Quaterniond;
 
 /// Position and orientation of a body's centre of mass in the world frame.
-struct Pose {
+struct SCINCUS_API Pose {
   Vec3 position_m = Vec3::Zero();
   Quat orientation = Quat::Identity();
 

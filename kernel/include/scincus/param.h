@@ -3,6 +3,7 @@
 // Every plugin declares its parameters; the scene loader checks a scene
 // against the declarations before anything runs, so a plugin's setup code
 // may read its ParamSet without checking presence, type or range again.
+#include "scincus/export.h"
 #include <limits>
 #include <map>
 #include <memory>
@@ -28,7 +29,7 @@ enum class ParamType {
   RecordList,  // list of such mappings
   Plugin,      // nested mapping `{type: NAME, ...}` naming a plugin of `plugin_kind`
 };
-const char* param_type_name(ParamType type);
+SCINCUS_API const char* param_type_name(ParamType type);
 
 class ParamSet;
 
@@ -43,7 +44,7 @@ using Value = std::variant<std::monostate, double, long long, bool, std::string,
 /// WriteInRun: a path inside the run's output directory.
 enum class PathUse { None, Read, Write, Program, WriteInRun };
 
-struct ParamDecl {
+struct SCINCUS_API ParamDecl {
   std::string name;
   ParamType type = ParamType::Real;
   std::string unit;  // SI unit ("m", "kg m^-3", "1" for dimensionless, "" for none)
@@ -68,24 +69,24 @@ struct ParamDecl {
 };
 
 // Declaration builders: name, default, unit, doc.
-ParamDecl real_param(std::string name, double default_value, std::string unit, std::string doc);
-ParamDecl required_real_param(std::string name, std::string unit, std::string doc);
-ParamDecl int_param(std::string name, long long default_value, std::string doc);
-ParamDecl bool_param(std::string name, bool default_value, std::string doc);
-ParamDecl string_param(std::string name, std::string default_value, std::string doc);
-ParamDecl choice_param(std::string name, std::string default_value,
+SCINCUS_API ParamDecl real_param(std::string name, double default_value, std::string unit, std::string doc);
+SCINCUS_API ParamDecl required_real_param(std::string name, std::string unit, std::string doc);
+SCINCUS_API ParamDecl int_param(std::string name, long long default_value, std::string doc);
+SCINCUS_API ParamDecl bool_param(std::string name, bool default_value, std::string doc);
+SCINCUS_API ParamDecl string_param(std::string name, std::string default_value, std::string doc);
+SCINCUS_API ParamDecl choice_param(std::string name, std::string default_value,
                        std::vector<std::string> choices, std::string doc);
-ParamDecl vec3_param(std::string name, Vec3 default_value, std::string unit, std::string doc);
-ParamDecl real_list_param(std::string name, std::vector<double> default_value, std::string unit,
+SCINCUS_API ParamDecl vec3_param(std::string name, Vec3 default_value, std::string unit, std::string doc);
+SCINCUS_API ParamDecl real_list_param(std::string name, std::vector<double> default_value, std::string unit,
                           std::string doc);
-ParamDecl record_param(std::string name, std::vector<ParamDecl> children, std::string doc);
-ParamDecl record_list_param(std::string name, std::vector<ParamDecl> children, std::string doc);
-ParamDecl plugin_param(std::string name, std::string kind, std::string default_plugin,
+SCINCUS_API ParamDecl record_param(std::string name, std::vector<ParamDecl> children, std::string doc);
+SCINCUS_API ParamDecl record_list_param(std::string name, std::vector<ParamDecl> children, std::string doc);
+SCINCUS_API ParamDecl plugin_param(std::string name, std::string kind, std::string default_plugin,
                        std::string doc);
 
 /// Validated values of one plugin (or record). Getters throw std::logic_error
 /// on a name the declarations do not have: that is a plugin bug, not bad input.
-class ParamSet {
+class SCINCUS_API ParamSet {
  public:
   std::string type_name;   // the plugin's name for a plugin set; empty for records
   std::string path;        // dotted key of this set in the scene ("gait", "contacts.dem.law")

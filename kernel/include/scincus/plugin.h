@@ -7,6 +7,7 @@
 //   2. contacts: forces and torques on bodies at t  (ContactPlugin::apply_forces)
 //   3. the multibody step (Bullet) integrates bodies and joints
 //   4. sensors:  sample at t + dt when due           (SensorPlugin::sample)
+#include "scincus/export.h"
 #include <string>
 #include <vector>
 
@@ -18,7 +19,7 @@ namespace scincus {
 class World;
 
 /// Every plugin instance; created by its factory from validated parameters.
-class PluginBase {
+class SCINCUS_API PluginBase {
  public:
   virtual ~PluginBase() = default;
   /// Called once after every plugin of the scene exists, in the order
@@ -43,17 +44,17 @@ class PluginBase {
 
 /// Creates the bodies and joints of what the experiment drives: a robot, an
 /// intruder, a rod. Publishes them with World::set_robot.
-class RobotPlugin : public PluginBase {};
+class SCINCUS_API RobotPlugin : public PluginBase {};
 
 /// Prescribes joint angles.
-class GaitPlugin : public PluginBase {
+class SCINCUS_API GaitPlugin : public PluginBase {
  public:
   /// Target angle of each joint (index 0 nearest the head) at time t_s.
   virtual void joint_angles_rad(double t_s, std::vector<double>& angles_rad) = 0;
 };
 
 /// Pushes on bodies: granular beds, floors, resistive media.
-class ContactPlugin : public PluginBase {
+class SCINCUS_API ContactPlugin : public PluginBase {
  public:
   /// Before the run: the largest time step the plugin's contact law allows
   /// for this scene (infinity when it sets no limit). World::dt_s above it
@@ -70,7 +71,7 @@ class ContactPlugin : public PluginBase {
 };
 
 /// Records. Called every step; samples at its own rate.
-class SensorPlugin : public PluginBase {
+class SCINCUS_API SensorPlugin : public PluginBase {
  public:
   virtual void sample(World& world) = 0;
 };

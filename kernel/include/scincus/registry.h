@@ -9,6 +9,7 @@
 //
 // which exports `scincus_plugin_entry`. The loader reads the SDK version from
 // it before calling anything else and refuses a mismatch.
+#include "scincus/export.h"
 #include <functional>
 #include <map>
 #include <memory>
@@ -32,7 +33,7 @@ inline constexpr const char* kSensor = "sensor";
 
 using PluginFactory = std::function<std::unique_ptr<PluginBase>(const ParamSet& params)>;
 
-struct PluginInfo {
+struct SCINCUS_API PluginInfo {
   std::string kind;     // kind::kRobot, ...
   std::string name;     // the `type:` a scene uses
   std::string version = "1.0";
@@ -42,7 +43,7 @@ struct PluginInfo {
   std::string library;  // filled by the loader: the file it came from
 };
 
-class Registry {
+class SCINCUS_API Registry {
  public:
   /// Registers a plugin; a second plugin of the same kind and name is an error.
   void add(PluginInfo info);
@@ -62,7 +63,7 @@ class Registry {
 };
 
 /// What `scincus_plugin_entry` returns.
-struct PluginLibraryEntry {
+struct SCINCUS_API PluginLibraryEntry {
   int sdk_version;
   const char* library_name;
   void (*register_plugins)(Registry& registry);
@@ -73,15 +74,15 @@ struct PluginLibraryEntry {
 /// Throws InputError for a library that cannot be opened, lacks the entry, or
 /// was built for another SDK version (the message names the library and both
 /// versions).
-void load_plugin_libraries(Registry& registry, const std::vector<std::string>& folders);
-void load_plugin_library(Registry& registry, const std::string& path);
+SCINCUS_API void load_plugin_libraries(Registry& registry, const std::vector<std::string>& folders);
+SCINCUS_API void load_plugin_library(Registry& registry, const std::string& path);
 
 /// The search path: --plugin-path folders, then SCINCUS_PLUGIN_PATH
 /// (colon-separated), then the built-in folder next to the installed library.
-std::vector<std::string> plugin_search_path(const std::vector<std::string>& extra_folders);
+SCINCUS_API std::vector<std::string> plugin_search_path(const std::vector<std::string>& extra_folders);
 
 /// The registry with every plugin on the default search path, loaded once.
-Registry& default_registry(const std::vector<std::string>& extra_folders = {});
+SCINCUS_API Registry& default_registry(const std::vector<std::string>& extra_folders = {});
 
 }  // namespace scincus
 

@@ -2,6 +2,7 @@
 // Scenes: load a YAML file, validate it against the plugin declarations,
 // override keys, resolve, and run. The command line and the Lua module are
 // thin layers over these functions.
+#include "scincus/export.h"
 #include <functional>
 #include <map>
 #include <memory>
@@ -15,7 +16,7 @@
 namespace scincus {
 
 /// A scene as written (YAML text plus overrides), not yet validated.
-class Scene {
+class SCINCUS_API Scene {
  public:
   /// Reads a scene file; YAML syntax errors are InputErrors with file:line:column.
   static Scene load_file(const std::string& path);
@@ -43,7 +44,7 @@ class Scene {
 
 /// A scene checked against the registry's declarations: every plugin's
 /// parameters validated, defaults filled, `${...}` evaluated.
-struct ResolvedScene {
+struct SCINCUS_API ResolvedScene {
   std::string name;
   std::string source_path;
   ParamSet world;                            // world settings
@@ -56,19 +57,19 @@ struct ResolvedScene {
 };
 
 /// Validates; throws InputError naming file:line:column and the dotted key.
-ResolvedScene resolve_scene(const Scene& scene, const Registry& registry);
+SCINCUS_API ResolvedScene resolve_scene(const Scene& scene, const Registry& registry);
 
 /// Every non-empty String value of a resolved scene whose declaration names
 /// a path (ParamDecl::path), with its dotted key: what a sandbox checks.
-struct ScenePath {
+struct SCINCUS_API ScenePath {
   std::string key;
   std::string value;
   PathUse use = PathUse::None;
   bool is_default = false;  // the declaration's own default value
 };
-std::vector<ScenePath> scene_paths(const ResolvedScene& scene, const Registry& registry);
+SCINCUS_API std::vector<ScenePath> scene_paths(const ResolvedScene& scene, const Registry& registry);
 
-struct RunOptions {
+struct SCINCUS_API RunOptions {
   std::string output_dir;  // empty: nothing written
   int threads = 0;         // 0: OpenMP's default
   bool quiet = false;
@@ -85,7 +86,7 @@ struct RunOptions {
   double stop_at_s = 0.0;
 };
 
-struct RunResult {
+struct SCINCUS_API RunResult {
   Summary summary;
   std::string output_dir;
 };
@@ -94,17 +95,17 @@ struct RunResult {
 /// step (bad time step, plugin setup refusing its input), SimulationError
 /// during the run (the summary and series written so far are kept, and the
 /// summary records the failure).
-RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const RunOptions& options);
+SCINCUS_API RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const RunOptions& options);
 
 /// A hook the Lua module uses to observe each step (progress, cancellation).
 using StepObserver = std::function<void(double t_s, double duration_s)>;
-void set_step_observer(StepObserver observer);
+SCINCUS_API void set_step_observer(StepObserver observer);
 
 /// Asks the running scene to stop before its next step, as a signal does
 /// (checkpoint and outputs written). Async-signal-safe: a SIGINT/SIGTERM
 /// handler calls it.
-void request_stop();
+SCINCUS_API void request_stop();
 /// How many stops were asked so far (a second signal kills at once).
-int stop_requests();
+SCINCUS_API int stop_requests();
 
 }  // namespace scincus

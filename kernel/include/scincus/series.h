@@ -2,6 +2,7 @@
 // A sensor's time series: series/<name>.csv, header with units, each row
 // appended and flushed as it is recorded so that a crash or Ctrl-C keeps
 // everything computed so far.
+#include "scincus/export.h"
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -13,13 +14,13 @@ namespace scincus {
 
 /// The open file behind a series; the World keeps a reference so that a
 /// checkpoint can record, and a resume restore, how much of it was written.
-struct SeriesFile {
+struct SCINCUS_API SeriesFile {
   std::string path;
   std::FILE* file = nullptr;
   ~SeriesFile();
 };
 
-class Series {
+class SCINCUS_API Series {
  public:
   Series() = default;
   /// Creates (truncates) `path` and writes the header; an empty path discards rows.
@@ -42,7 +43,7 @@ class Series {
 
 /// When a sensor samples: every 1/rate_hz of simulated time, the first
 /// sample at the first step; rate 0 samples every step.
-class SampleClock {
+class SCINCUS_API SampleClock {
  public:
   explicit SampleClock(double rate_hz = 0.0) : period_s_(rate_hz > 0 ? 1.0 / rate_hz : 0.0) {}
   void save_state(StateWriter& out) const {

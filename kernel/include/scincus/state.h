@@ -3,6 +3,7 @@
 // bit-identically, and reads it back in the same order. Plain bytes of
 // trivially copyable values, vectors and strings; reading past the end is a
 // clear error, never undefined behaviour.
+#include "scincus/export.h"
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -13,7 +14,7 @@
 
 namespace scincus {
 
-class StateWriter {
+class SCINCUS_API StateWriter {
  public:
   void bytes(const void* data, std::size_t n) { buffer_.append(static_cast<const char*>(data), n); }
   template <class T>
@@ -37,7 +38,7 @@ class StateWriter {
   std::string buffer_;
 };
 
-class StateReader {
+class SCINCUS_API StateReader {
  public:
   StateReader(const char* data, std::size_t size, std::string what)
       : data_(data), size_(size), what_(std::move(what)) {}

@@ -1,5 +1,6 @@
 #pragma once
 // summary.json: one ordered JSON object that plugins add their results to.
+#include "scincus/export.h"
 #include <string>
 #include <utility>
 #include <variant>
@@ -7,7 +8,7 @@
 
 namespace scincus {
 
-class Summary {
+class SCINCUS_API Summary {
  public:
   using Entry = std::variant<double, long long, bool, std::string, std::vector<double>, std::vector<std::string>>;
 

@@ -1,6 +1,7 @@
 #pragma once
 // The World: the clock, the bodies and joints, and what plugins share.
 // Everything a plugin may do to the simulation goes through this class.
+#include "scincus/export.h"
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,7 +16,7 @@ namespace scincus {
 
 /// What the robot plugin built, for gaits and sensors. Segments run from the
 /// head (index 0) to the tail; joints[i] links segments[i] and segments[i+1].
-struct RobotInfo {
+struct SCINCUS_API RobotInfo {
   std::vector<BodyHandle> segments;
   std::vector<JointHandle> joints;
   double length_m = 0.0;  // overall body length
@@ -26,7 +27,7 @@ struct RobotInfo {
 };
 
 /// What the gait prescribes, for sensors and the swim summary.
-struct GaitInfo {
+struct SCINCUS_API GaitInfo {
   bool present = false;
   double frequency_hz = 0.0;
   double wavelengths_on_body = 1.0;  // xi
@@ -36,7 +37,7 @@ struct GaitInfo {
   double start_s = 0.0;              // the gait starts (ramps in from rest) at this time
 };
 
-struct WorldSettings {
+struct SCINCUS_API WorldSettings {
   double dt_s = 1e-3;
   double duration_s = 1.0;
   Vec3 gravity_m_s2 = Vec3(0, 0, -9.81);
@@ -46,7 +47,7 @@ struct WorldSettings {
   Vec3 domain_max_m = Vec3(100, 100, 100);
 };
 
-class World {
+class SCINCUS_API World {
  public:
   explicit World(const WorldSettings& settings, std::string output_dir = "");
   ~World();

@@ -1,5 +1,5 @@
 #pragma once
-// Shape and cycle measures shared by gaits and swimming sensors (model.md §4-5).
+// Shape and cycle measures shared by gaits and swimming sensors (docs/model.md §4-5).
 #include <cmath>
 #include <vector>
 
@@ -33,7 +33,7 @@ std::vector<Eigen::Vector2d> robot_centerline(const World& world, int samples_pe
 /// Mass-weighted centre of mass of the robot's segments.
 Vec3 robot_center_of_mass(const World& world);
 
-/// Whole cycles after the gait's start and its start-up cycles (model.md §5):
+/// Whole cycles after the gait's start and its start-up cycles (docs/model.md §5):
 /// [start_s, end_s].
 struct CycleWindow {
   double start_s = 0.0;
@@ -107,7 +107,7 @@ struct WallClearance {
 };
 WallClearance wall_clearance(const ContainerWalls& walls, const Shape& shape, const Pose& pose);
 
-/// What a traveling wave (model.md §4, amplitude gait.amplitude_rad) makes of
+/// What a traveling wave (docs/model.md §4, amplitude gait.amplitude_rad) makes of
 /// a chain of equal segments, over one cycle at full amplitude, in the frame
 /// of the body's mean heading (x along the mean direction of the segments,
 /// origin at the centre of mass): the wavelength along x, how far the outline
