@@ -4,13 +4,13 @@
 //                  [--dt 1e-5] [--skin 4e-4] [--law hertz_coulomb|linear_spring]
 //                  [--no-cache] [--tile NX NY]
 //
-// --data loads a LAMMPS sphere data file (the peers' bed1x.data: container =
-// the file's box, walls on all six faces, as the peers' decks); --tile NX NY
+// --data loads a LAMMPS sphere data file (the LAMMPS/LIGGGHTS decks' bed1x.data: container =
+// the file's box, walls on all six faces, as in those decks); --tile NX NY
 // replicates it NX x NY times side by side (a larger bed: 4 x 4 of bed1x is
 // 311k particles; the copies do not overlap since each keeps r from its walls). --particles
 // prepares (or loads from the bed cache) a bed of about N particles of the
 // study's mix in a container of the study's proportions 188 x 62 PD, filled
-// 24 PD deep, scaled to N. The law is the study's (model.md §1).
+// 24 PD deep, scaled to N. The law is the study's (docs/model.md §1).
 // Prints one JSON line: particles, steps, threads, wall_s, particle_steps_per_s,
 // bytes_per_particle (heap held by the engine's arrays, counted exactly),
 // rss_bytes_per_particle (resident-set growth from before the bed was

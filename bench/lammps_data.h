@@ -2,7 +2,7 @@
 // Reads a LAMMPS `atom_style sphere` data file (as written by write_data,
 // SI units): header box bounds, `Atoms # sphere` lines
 // `id type diameter density x y z [ix iy iz]`, optional `Velocities` lines
-// `id vx vy vz wx wy wz`. Used by the benchmarks to load the peers' beds.
+// `id vx vy vz wx wy wz`. Used by the benchmarks to load the LAMMPS/LIGGGHTS decks' beds.
 #include <cstdio>
 #include <fstream>
 #include <map>

@@ -1,5 +1,5 @@
 # Two of the study's particles (5.81 and 5.93 mm) meeting head-on without
-# gravity (model.md §1); summary.json gets restitution_coefficient and
+# gravity (docs/model.md §1); summary.json gets restitution_coefficient and
 # contact_duration_s. Approach speed: --set speed_m_s=...
 name: collision_pair
 params:

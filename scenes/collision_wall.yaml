@@ -1,5 +1,5 @@
 # One of the study's particles (5.81 mm) hitting the container floor head-on,
-# no gravity (model.md §1: particle-wall contacts use the same law).
+# no gravity (docs/model.md §1: particle-wall contacts use the same law).
 # summary.json gets restitution_coefficient and contact_duration_s.
 name: collision_wall
 params:

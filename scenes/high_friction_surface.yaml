@@ -1,4 +1,4 @@
-# Surface swimming in the poppy-seed-like high-friction medium (model.md §1,
+# Surface swimming in the poppy-seed-like high-friction medium (docs/model.md §1,
 # §6.8: mu_pp = 0.46, mu_bp = 0.55, the same 6 mm beads): the study's robot laid
 # on the levelled surface of the study's bed, free to sink or rise (free_heave), A/lambda =
 # 0.2, xi = 1. It settles onto the bed for relax_s, then the wave ramps in over

@@ -1,7 +1,7 @@
 # Reduced variant of high_friction_surface.yaml for tests and demos: the same robot and gait
 # in a 1.75 x 0.42 m container filled 0.14 m deep with beads twice as coarse
 # (11.62/11.86 mm, 11.74 mm mean: PD below; the same law and densities), dt 2e-5 s.
-# Sized (issue 14) so that the default run (one start-up and two measured
+# Sized against wall effects so that the default run (one start-up and two measured
 # cycles at 1 Hz) keeps every segment at least 8 PD from every wall, even at
 # no slip: the dem plugin's pre-run check takes the travel at the wave speed
 # f * lambda (0.36 m/s at 1 Hz) for the 3 s of the gait, 1.08 m, and the wave's

@@ -1,4 +1,4 @@
-# The study's impact test (model.md §2): the 6.35 cm, 385 g aluminium sphere
+# The study's impact test (docs/model.md §2): the 6.35 cm, 385 g aluminium sphere
 # hits a poured, levelled bed at impact_speed_m_s; an accelerometer records
 # its acceleration in g; summary.json gets peak_acceleration_g and
 # penetration_depth_m.

@@ -1,4 +1,4 @@
-# The quasi-static RFT prediction alone (model.md §7): the study's robot and
+# The quasi-static RFT prediction alone (docs/model.md §7): the study's robot and
 # gait, no medium to integrate through; the `rft_prediction` sensor solves
 # the cycle at set-up and writes rft_wave_efficiency, rft_forward_speed_m_s,
 # ... to the summary. One step of 1 ms is run. scripts/rft_vs_dem.lua sweeps

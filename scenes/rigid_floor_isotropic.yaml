@@ -1,4 +1,4 @@
-# The study's robot on a flat plastic sheet covered with cloth (model.md §6.7):
+# The study's robot on a flat plastic sheet covered with cloth (docs/model.md §6.7):
 # isotropic Coulomb friction 0.3, f = 0.5 Hz, 5 cycles.
 name: rigid_floor_isotropic
 params:

@@ -1,7 +1,7 @@
-# Drag experiment of model.md §7: a rod the size of one robot segment
+# Drag experiment of docs/model.md §7: a rod the size of one robot segment
 # (0.48/7 m straight part, 0.028 m wide with half-disc ends, 0.054 m tall)
 # dragged at constant speed through a poured bed of the study's beads
-# (model.md §1) at the robot's subsurface depth (its top 4 cm below the
+# (docs/model.md §1) at the robot's subsurface depth (its top 4 cm below the
 # levelled surface), its axis at psi_deg to the velocity. The summary gets the
 # drag along and across the velocity (drag_along_N, drag_across_N) and per
 # unit length along and across the rod's axis (drag_par_N_m, drag_perp_N_m),

@@ -1,4 +1,4 @@
-# Subsurface swimming (model.md §6.1): the study's seven-segment robot buried
+# Subsurface swimming (docs/model.md §6.1): the study's seven-segment robot buried
 # with its top 4 cm below the levelled surface of the study's bed
 # (188 x 62 PD, filled 24 PD deep, 5.81/5.93 mm beads, about 300k particles),
 # A/lambda = 0.2, xi = 1. The bed relaxes around the robot for relax_s, then

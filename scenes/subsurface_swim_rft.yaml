@@ -1,4 +1,4 @@
-# Subsurface swimming (model.md §6.1) in the RFT medium instead of the DEM
+# Subsurface swimming (docs/model.md §6.1) in the RFT medium instead of the DEM
 # bed: the study's 7-segment robot held at its burial depth (top 4 cm below
 # the surface, fixed_depth), A/lambda = 0.2, xi = 1, in the in-plane RFT law
 # of the study's beads (media/study_beads_rft.yaml, calibrated from the DEM

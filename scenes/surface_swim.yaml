@@ -1,4 +1,4 @@
-# Surface swimming (model.md §6.6): the study's robot laid on the levelled
+# Surface swimming (docs/model.md §6.6): the study's robot laid on the levelled
 # surface of the study's bed, free to sink or rise (free_heave), A/lambda =
 # 0.2, xi = 1. It settles onto the bed for relax_s, then the wave ramps in over
 # one cycle; the swim summary uses the cycles after it (mean_lift_N: the

@@ -1,4 +1,4 @@
--- model.md §6.2: the effect of the particle density (1.06, 1.5, 2.5 g/cm^3) on
+-- docs/model.md §6.2: the effect of the particle density (1.06, 1.5, 2.5 g/cm^3) on
 -- the wave efficiency eta of subsurface swimming, at one or more frequencies.
 --
 --   scincus script scripts/density_sweep.lua [--full] [--values 1060,1500,2500] [--freqs 0.5]

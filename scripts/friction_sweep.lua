@@ -1,4 +1,4 @@
--- model.md §6.3: the effect of the particle-particle friction mu_pp and of the
+-- docs/model.md §6.3: the effect of the particle-particle friction mu_pp and of the
 -- particle-body friction mu_bp on the wave efficiency eta (subsurface), each
 -- swept with the other held at the scene's value.
 --

@@ -1,4 +1,4 @@
--- model.md §2: the impact validation of the medium. The 6.35 cm, 385 g
+-- docs/model.md §2: the impact validation of the medium. The 6.35 cm, 385 g
 -- aluminium sphere hits the levelled bed at 0.5 to 3 m/s: peak acceleration
 -- and penetration depth against the impact speed, and the acceleration against
 -- time of every impact overlaid.

@@ -1,5 +1,5 @@
 #!/bin/bash
-# The study's impact sweep (model.md §2) on the full-size bed (188 x 62 PD,
+# The study's impact sweep (docs/model.md §2) on the full-size bed (188 x 62 PD,
 # 24 PD deep, ~300k particles): peak acceleration and penetration depth at
 # impact speeds 0.5, 1, 1.4, 2, 3 m/s. The bed is prepared once (about an
 # hour on 2 cores) and then loaded from the bed cache. Not part of CI.

@@ -1,4 +1,4 @@
--- Calibrates the in-plane RFT law from a drag experiment (model.md §7): the
+-- Calibrates the in-plane RFT law from a drag experiment (docs/model.md §7): the
 -- rod of scenes/rod_drag*.yaml is dragged at psi = 0..90 deg, the drag per
 -- unit length along and across its axis (F_par, F_perp) is fitted with the
 -- law of Maladen et al. (2009) (scripts/rft_fit.lua), and a medium file the

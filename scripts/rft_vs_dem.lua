@@ -1,4 +1,4 @@
--- RFT against DEM (model.md §7): the wave efficiency eta the quasi-static RFT
+-- RFT against DEM (docs/model.md §7): the wave efficiency eta the quasi-static RFT
 -- predicts with the DEM-calibrated medium, against the segment count N (5 to
 -- 48 and the smooth limit) and against the frequency, beside the DEM runs.
 --

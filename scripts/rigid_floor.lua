@@ -1,4 +1,4 @@
--- model.md §6.7: the robot on a rigid flat floor, isotropic friction (a plastic
+-- docs/model.md §6.7: the robot on a rigid flat floor, isotropic friction (a plastic
 -- sheet covered with cloth) against anisotropic friction (a snake-like floor,
 -- gliding along the body easier than across it): forward speed and wave
 -- efficiency against the frequency f.

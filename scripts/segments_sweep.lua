@@ -1,4 +1,4 @@
--- model.md §6.4: the effect of the number of segments N (5 to 48, the body's
+-- docs/model.md §6.4: the effect of the number of segments N (5 to 48, the body's
 -- length, width, height and mass held) on the wave efficiency and the speed
 -- of subsurface swimming.
 --

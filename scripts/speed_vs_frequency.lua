@@ -1,4 +1,4 @@
--- model.md §6.1 and §6.6: forward speed v_x against the oscillation frequency f
+-- docs/model.md §6.1 and §6.6: forward speed v_x against the oscillation frequency f
 -- (0.25 to 1 Hz), subsurface and on the surface. The wave efficiency eta is
 -- the slope of v_x in wavelengths per second (v_x / lambda) against f, given
 -- with its standard error; each run's own eta = v_x / (f lambda) is listed too.

@@ -1,4 +1,4 @@
--- model.md §6.8: starts from the surface to below the robot's height, in the
+-- docs/model.md §6.8: starts from the surface to below the robot's height, in the
 -- study's medium and in the high-friction ("poppy-seed-like") medium
 -- (mu_pp = 0.46, mu_bp = 0.55, the same particles): forward speed and wave
 -- efficiency against the starting depth of the robot's bottom below the

@@ -1,4 +1,4 @@
--- model.md §6.5: joint torques of the robot swimming subsurface: torque against
+-- docs/model.md §6.5: joint torques of the robot swimming subsurface: torque against
 -- time for each joint, the torque amplitude against the joint's position along
 -- the body, and against the frequency f (granular drag is nearly rate
 -- independent: the amplitude should change little with f, unlike in a viscous

@@ -19,13 +19,13 @@ for demo in $demos; do
       "$SCINCUS" run scenes/demos/rigid_floor_swim.yaml --out "$OUT/rigid_floor"
       cp "$OUT/rigid_floor/camera.mp4" "$OUT/rigid_floor.mp4" ;;
     subsurface_top)
-      # model.md §6.1 seen from above: the particles above the robot cut away
+      # docs/model.md §6.1 seen from above: the particles above the robot cut away
       "$SCINCUS" run scenes/subsurface_swim_reduced.yaml --set sensors.snapshots.rate_hz=30 \
         --out "$OUT/subsurface"
       "$SCINCUS" render "$OUT/subsurface" --view top --cutaway hide --xray --no-png \
         --video "$OUT/subsurface_top.mp4" ;;
     surface_vs_buried)
-      # model.md §6.8: laid on the surface against buried 2 cm deep (less than the robot's height)
+      # docs/model.md §6.8: laid on the surface against buried 2 cm deep (less than the robot's height)
       "$SCINCUS" run scenes/surface_swim_reduced.yaml --set sensors.snapshots.rate_hz=30 --out "$OUT/surface"
       "$SCINCUS" run scenes/subsurface_swim_reduced.yaml --set depth_m=0.02 --set sensors.snapshots.rate_hz=30 \
         --out "$OUT/buried"
@@ -33,7 +33,7 @@ for demo in $demos; do
         --label "surface start" --label "buried 2 cm" --title "surface vs buried start" \
         --no-png --video "$OUT/surface_vs_buried.mp4" ;;
     rigid_vs_granular)
-      # model.md §6.6 against §6.7: the same gait on a rigid floor and on a granular surface
+      # docs/model.md §6.6 against §6.7: the same gait on a rigid floor and on a granular surface
       "$SCINCUS" run scenes/rigid_floor_isotropic.yaml --set frequency_hz=1 --set cycles=3 \
         --set sensors.snapshots.rate_hz=30 --out "$OUT/rigid"
       [ -d "$OUT/surface" ] || "$SCINCUS" run scenes/surface_swim_reduced.yaml \
@@ -42,7 +42,7 @@ for demo in $demos; do
         --label "rigid floor" --label "granular surface" --title "rigid floor vs granular surface" \
         --no-png --video "$OUT/rigid_vs_granular.mp4" ;;
     impact_side)
-      # model.md §2: the sphere hits the bed, side view cut through its centre, coloured by speed
+      # docs/model.md §2: the sphere hits the bed, side view cut through its centre, coloured by speed
       "$SCINCUS" run scenes/impact_sphere.yaml --set sensors.snapshots.rate_hz=2000 --out "$OUT/impact"
       "$SCINCUS" render "$OUT/impact" --view side --cutaway hide --color speed --speed-max 0.5 --no-plots \
         --fps 25 --no-png --video "$OUT/impact_side.mp4" ;;

@@ -1,4 +1,4 @@
-# Teaching demo: the study's robot on a rigid floor (model.md §6.7), seen in
+# Teaching demo: the study's robot on a rigid floor (docs/model.md §6.7), seen in
 # perspective, with the overlay (running speed, wave efficiency, centre of
 # mass x(t), joint angles). Isotropic friction: the body wave slips and the
 # robot barely moves (it drifts backward); compare anisotropic friction with

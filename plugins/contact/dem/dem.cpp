@@ -1,4 +1,4 @@
-// The `dem` contact plugin: a granular bed of spheres (model.md §1-2).
+// The `dem` contact plugin: a granular bed of spheres (docs/model.md §1-2).
 // The particle loop itself is Engine<Law> (include/scincus/dem/engine.h),
 // built by the pair-law plugin named by `law`; this file holds the scene
 // side: container, bed preparation and cache, bodies, dt check, outputs.
@@ -376,7 +376,7 @@ class Dem : public ContactPlugin {
     }
   }
 
-  // Issue 14: a wall a few bead diameters from the body shapes the medium's
+  // A wall a few bead diameters from the body shapes the medium's
   // response, so a result measured there is not the open bed's. Checked on
   // the plan, before the bed is prepared (dem/README.md, "Wall clearance"):
   // a body starting within kRefusePd of a wall is refused; a planned motion
@@ -449,7 +449,7 @@ class Dem : public ContactPlugin {
     // A robot with a gait: its travel at no slip (eta = 1, the wave speed
     // f * lambda for the whole time the gait runs: an upper bound at full
     // amplitude) along its head's direction, inside the band its outline
-    // sweeps across that direction (model.md §4 shape, predict_swim_envelope).
+    // sweeps across that direction (docs/model.md §4 shape, predict_swim_envelope).
     const RobotInfo& robot = world.robot();
     const GaitInfo& gait = world.gait();
     if (gait.present && gait.frequency_hz > 0 && !robot.segments.empty() &&

@@ -1,7 +1,7 @@
 #pragma once
-// The quasi-static RFT swimmer (model.md §7): a planar chain of N equal rigid
+// The quasi-static RFT swimmer (docs/model.md §7): a planar chain of N equal rigid
 // segments (or, as N grows, a smooth body) whose joint angles follow the
-// travelling wave of model.md §4, in a medium with the in-plane RFT law.
+// travelling wave of docs/model.md §4, in a medium with the in-plane RFT law.
 // Granular swimming is noninertial (the drag is far larger than the body's
 // inertial forces), so at every instant of the cycle the body's rigid motion
 // (velocity V and angular velocity Omega in the plane) is the one that makes
@@ -19,7 +19,7 @@ namespace scincus::rft {
 
 /// The body: N segments of length L/N joined at joints on the centreline,
 /// each cut into `elements_per_segment` elements; with `end_caps`, the
-/// half discs at the head and the tail (w/2 each, model.md §3) are elements
+/// half discs at the head and the tail (w/2 each, docs/model.md §3) are elements
 /// too (the discs at the joints overlap their neighbours and add nothing).
 struct ChainBody {
   int segments = 7;

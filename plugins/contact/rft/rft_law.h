@@ -1,5 +1,5 @@
 #pragma once
-// Granular resistive force theory (RFT): the force laws (model.md §7).
+// Granular resistive force theory (RFT): the force laws (docs/model.md §7).
 //
 // Two laws, both rate independent (granular drag depends on the direction of
 // an element's motion, not on its speed):

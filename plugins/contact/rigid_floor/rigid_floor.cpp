@@ -1,4 +1,4 @@
-// A rigid flat floor (model.md §6.7): a static Bullet plane under the robot,
+// A rigid flat floor (docs/model.md §6.7): a static Bullet plane under the robot,
 // Coulomb friction, optionally anisotropic in each body's own frame.
 #include <scincus/scincus.h>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The study's pair law (model.md §1), for particle-particle, particle-wall and
+// The study's pair law (docs/model.md §1), for particle-particle, particle-wall and
 // particle-body contacts:
 //
 //   F_n = k delta^(3/2) + G_n v_n delta^(1/2),  clamped at 0 (no attraction)
@@ -13,8 +13,8 @@
 //
 // Regularisation of the sliding direction: gamma_t(delta) = gamma_t_coef *
 // sqrt(delta), with gamma_t_coef = 50 kg m^-1/2 s^-1 = 10 G_n by default:
-// exactly the tangential damping of the LAMMPS/LIGGGHTS decks of
-// shared/bench/peers (`tangential linear_nohistory 10 0.08`), so benchmarks do
+// exactly the tangential damping of the LAMMPS/LIGGGHTS benchmark decks
+// (`tangential linear_nohistory 10 0.08`; bench/compare_peers), so benchmarks do
 // the same physics. It is large (at the study's typical overlaps of 1e-5 to
 // 1e-4 m, full Coulomb friction is reached above a slip of 3 to 30 mm/s) yet
 // a factor 3-6 below the explicit stability bound gamma_t * 7 dt / m < 2 at

@@ -10,14 +10,14 @@ SCINCUS_PLUGIN_LIBRARY(hertz_coulomb) {
   const HertzCoulomb::Params d;
   registry.add(PluginInfo{
       "dem_law", HertzCoulomb::kName, "1.0",
-      "Hertz normal force with viscoelastic damping and regularised Coulomb friction (model.md §1)",
+      "Hertz normal force with viscoelastic damping and regularised Coulomb friction (docs/model.md §1)",
       {
           real_param("k", d.k, "kg s^-2 m^-1/2", "hardness: F_n = k delta^1.5 + G_n v_n delta^0.5").above(0),
           real_param("G_n", d.G_n, "kg m^-1/2 s^-1", "viscoelastic damping constant").at_least(0),
           real_param("mu_pp", d.mu_pp, "1", "particle-particle Coulomb friction").range(0, 10),
           real_param("mu_bp", d.mu_bp, "1", "particle-body Coulomb friction").range(0, 10),
           real_param("gamma_t_coef", d.gamma_t_coef, "kg m^-1/2 s^-1",
-                     "friction regularisation: F_t = -min(mu F_n, gamma_t_coef sqrt(delta) |v_t|) (10 G_n, as the peers)")
+                     "friction regularisation: F_t = -min(mu F_n, gamma_t_coef sqrt(delta) |v_t|) (10 G_n, as LAMMPS and LIGGGHTS)")
               .at_least(0),
           choice_param("tangential", "viscous", {"viscous", "history"},
                        "friction model: viscous = the regularised Coulomb law above (the study's); history = "

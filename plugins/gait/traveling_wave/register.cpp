@@ -4,7 +4,7 @@ SCINCUS_PLUGIN_LIBRARY(traveling_wave) {
   using namespace scincus;
   registry.add(PluginInfo{
       kind::kGait, "traveling_wave", "1.0",
-      "open-loop travelling wave head to tail, beta0 calibrated from A/lambda (model.md §4)",
+      "open-loop travelling wave head to tail, beta0 calibrated from A/lambda (docs/model.md §4)",
       {
           real_param("frequency_hz", 0.5, "Hz", "oscillation frequency f (study: 0.25 to 1)").above(0).range(0, 50),
           real_param("A_over_lambda", 0.2, "1", "target amplitude-to-wavelength ratio of the body shape").range(0, 1),

@@ -1,5 +1,5 @@
 #pragma once
-// Open-loop travelling wave, head to tail (model.md §4):
+// Open-loop travelling wave, head to tail (docs/model.md §4):
 //   beta(i, t) = beta0 * xi * sin(2 pi xi i / N - 2 pi f t),  i = 1..N-1
 // with the amplitude ramped in smoothly over the first `ramp_cycles`.
 #include <scincus/scincus.h>

@@ -1,4 +1,4 @@
-// A kinematic rod the size of one robot segment (model.md §7): a SegmentPrism
+// A kinematic rod the size of one robot segment (docs/model.md §7): a SegmentPrism
 // dragged at constant speed through the medium at a fixed depth, its axis at
 // the angle psi to the velocity. The drag relations of RFT are measured with
 // it (sensor/drag_force).

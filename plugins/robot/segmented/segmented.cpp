@@ -12,7 +12,7 @@ std::vector<ParamDecl> segmented_param_decls() {
       real_param("height_m", 0.054, "m", "body height (vertical prism)").above(0),
       real_param("mass_kg", 0.83, "kg", "total mass, spread evenly over the segments").above(0),
       choice_param("motion", "free_heave", {"fixed_depth", "free_heave", "free"},
-                   "degrees of freedom per segment (model.md §3)"),
+                   "degrees of freedom per segment (docs/model.md §3)"),
       vec3_param("center_m", Vec3(0, 0, 0.027), "m", "centre of the straight body at the start"),
       real_param("yaw_deg", 0.0, "deg", "initial heading of the head (0: +x)").range(-360, 360),
       real_param("max_torque_N_m", 50.0, "N m", "motor torque limit per joint").above(0),

@@ -1,5 +1,5 @@
 #pragma once
-// The limbless robot of model.md §3: N rigid segments in a chain, head at +x,
+// The limbless robot of docs/model.md §3: N rigid segments in a chain, head at +x,
 // joined by N-1 actuated revolute joints with vertical axes.
 #include <scincus/scincus.h>
 

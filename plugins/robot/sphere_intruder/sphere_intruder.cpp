@@ -1,4 +1,4 @@
-// A free sphere intruder for the impact test (model.md §2): the study's
+// A free sphere intruder for the impact test (docs/model.md §2): the study's
 // aluminium ball (6.35 cm, 385 g) above a granular bed, either released from
 // rest at `release_height_m` (gap between its lowest point and the surface)
 // or launched so that it reaches the surface at `impact_speed_m_s`, starting

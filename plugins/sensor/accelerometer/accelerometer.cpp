@@ -1,4 +1,4 @@
-// Accelerometer on a body (the impact intruder of model.md §2).
+// Accelerometer on a body (the impact intruder of docs/model.md §2).
 //
 // What it measures, like the study's accelerometer in the ball: the specific
 // force, i.e. the force the contact plugins applied to the body in the step

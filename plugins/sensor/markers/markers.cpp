@@ -1,4 +1,4 @@
-// Head and tail markers (the masts on the first and last segment, model.md §5).
+// Head and tail markers (the masts on the first and last segment, docs/model.md §5).
 #include <scincus/scincus.h>
 
 namespace scincus::sensors {

@@ -1,4 +1,4 @@
-// The swim summary of model.md §5: forward speed over whole cycles after the
+// The swim summary of docs/model.md §5: forward speed over whole cycles after the
 // start-up cycle, the body wave's wavelength, wave speed, wave efficiency and
 // body lengths per cycle; the same per measured cycle with their standard
 // error (the spread a reader needs to compare two runs); and the robot's
@@ -180,7 +180,7 @@ class SwimSummary : public SensorPlugin {
     }
   }
 
-  static constexpr double kWarnPd = 5.0;  // issue 14: closer than 5 bead diameters is reported
+  static constexpr double kWarnPd = 5.0;  // a wall closer than 5 bead diameters shapes the result: reported
   SampleClock clock_;
   Series series_;
   std::vector<Sample> samples_;

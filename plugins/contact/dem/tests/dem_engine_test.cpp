@@ -1,4 +1,4 @@
-// The DEM engine against independent results (model.md §1): head-on
+// The DEM engine against independent results (docs/model.md §1): head-on
 // restitution and contact duration against RK4 of the same force law, energy
 // conservation without dissipation, the sliding-to-rolling time, body contact
 // force/torque balance, thread-count independence, and faults.

@@ -149,10 +149,10 @@ std::string bed_scene(int w, int h) {
 
 TEST(DemScenes, PouredBedIsRandomlyPacked) {
   // Random packings of rigid spheres lie between ~0.55 (loose) and ~0.64
-  // (close); this law is soft (k is deliberately low, model.md §1) and
+  // (close); this law is soft (k is deliberately low, docs/model.md §1) and
   // nearly frictionless (mu_pp = 0.08), so beds settle close to random close
-  // packing with overlaps of a few 1e-5 m: the peers' LAMMPS bed on the same
-  // law (shared/bench/peers/bed1x.data) measures 0.641-0.645 with this
+  // packing with overlaps of a few 1e-5 m: the LAMMPS bed of the LAMMPS/LIGGGHTS
+  // benchmark decks on the same law (bed1x.data) measures 0.641-0.645 with this
   // estimator. Upper bound 0.66: an ordered (crystalline: 0.68-0.74) bed
   // fails, as does an unsettled pour (the lattice holds 0.42).
   const std::string dir = temp_dir("phi"), cache = dir + "/cache";

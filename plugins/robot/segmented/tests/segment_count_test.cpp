@@ -1,4 +1,4 @@
-// Robots of many short segments (model.md §6.4: N up to 48 at a fixed body
+// Robots of many short segments (docs/model.md §6.4: N up to 48 at a fixed body
 // length). Once a segment is shorter than it is wide, the end discs of
 // segments i and i+2 overlap; the segments of one robot must not collide with
 // each other in Bullet (they once did, and the chain blew up: tracking errors

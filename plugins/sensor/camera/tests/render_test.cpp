@@ -1,4 +1,4 @@
-// Acceptance tests of the camera sensor and `scincus render` (issue 6):
+// Acceptance tests of the camera sensor and `scincus render`:
 // small scenes of known geometry rendered through the CLI, then the PNGs read
 // back and checked pixel by pixel against the camera's projection computed
 // here, independently of the renderer.
@@ -58,7 +58,7 @@ int count_not(const Image& im, int x0, int y0, int x1, int y1, int r, int g, int
   return n;
 }
 
-// The robot of model.md §3 lying straight on a floor (no gait): 7 segments,
+// The robot of docs/model.md §3 lying straight on a floor (no gait): 7 segments,
 // 0.48 m, centred at the origin, head at +x; one frame at t = 0.
 std::string robot_scene(const std::string& camera) {
   return "name: render_test\n"

@@ -1,4 +1,4 @@
-// Swimming in the bed (issue 4) on the reduced scenes, shrunk further for CI
+// Swimming in the bed on the reduced scenes, shrunk further for CI
 // with --set: a 0.7 x 0.24 m bed, 0.12 m deep, of 2 cm beads (about 2,900 particles), the
 // study's robot, f = 2 Hz. The physics and the code path are those of the
 // reduced and full scenes; only the bed is coarser.
