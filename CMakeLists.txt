@@ -8,6 +8,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 
+# Warnings are errors of taste here: the tree builds clean with these.
+add_compile_options(-Wall -Wextra)
+
 option(SCINCUS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SCINCUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(SCINCUS_SANITIZE)
@@ -78,3 +81,7 @@ install(FILES ${CMAKE_BINARY_DIR}/ScincusConfig.cmake ${CMAKE_BINARY_DIR}/Scincu
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Scincus)
 install(EXPORT ScincusTargets NAMESPACE Scincus::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Scincus)
+# The same package from the build tree: find_package(Scincus) with
+# CMAKE_PREFIX_PATH (or Scincus_DIR) pointing at this build folder.
+export(EXPORT ScincusTargets NAMESPACE Scincus:: FILE ${CMAKE_BINARY_DIR}/ScincusTargets.cmake)
+configure_file(cmake/ScincusPlugin.cmake ${CMAKE_BINARY_DIR}/ScincusPlugin.cmake COPYONLY)

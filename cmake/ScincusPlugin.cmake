@@ -1,6 +1,12 @@
 # scincus_add_plugin(NAME SOURCES ... [LIBRARIES ...])
 # Builds a plugin library `scincus_<NAME>` as a MODULE against the SDK. Used by
 # the built-in plugins and, through find_package(Scincus), by third parties.
+# A plugin built without a build type would be unoptimised: a DEM law or a
+# sensor sampled every step then costs several times what it should.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (Scincus plugins default to Release)" FORCE)
+endif()
+
 function(scincus_add_plugin name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
   set(target scincus_${name})
@@ -11,6 +17,8 @@ function(scincus_add_plugin name)
   if(TARGET scincus)
     target_link_libraries(${target} PRIVATE scincus ${ARG_LIBRARIES})
   else()
+    # Out of tree, `LIBRARIES locomotion` names Scincus::locomotion.
+    list(TRANSFORM ARG_LIBRARIES REPLACE "^(scincus_)?locomotion$" "Scincus::locomotion")
     target_link_libraries(${target} PRIVATE Scincus::scincus ${ARG_LIBRARIES})
   endif()
   if(DEFINED SCINCUS_PLUGIN_OUTPUT_DIR)

@@ -63,6 +63,8 @@ std::unique_ptr<PluginBase> Registry::create(const std::string& kind, const Para
   return plugin;
 }
 
+PluginAbi kernel_plugin_abi() { return SCINCUS_PLUGIN_ABI; }
+
 void load_plugin_library(Registry& registry, const std::string& path) {
   // RTLD_LOCAL keeps two plugins' private symbols apart; the kernel is a
   // shared library they both link against.
@@ -82,6 +84,23 @@ void load_plugin_library(Registry& registry, const std::string& path) {
     throw InputError("plugin library " + path + " was built for Scincus SDK version " +
                      std::to_string(built_for) + ", but this Scincus has SDK version " +
                      std::to_string(kSdkVersion) + ": rebuild the plugin against this SDK");
+  }
+  const PluginAbi mine = kernel_plugin_abi();
+  const PluginAbi& theirs = entry->abi;
+  std::string differs;
+  if (theirs.cxx_abi_version != mine.cxx_abi_version)
+    differs = "the C++ ABI version (" + std::to_string(theirs.cxx_abi_version) + " against " +
+              std::to_string(mine.cxx_abi_version) + ")";
+  else if (theirs.cxx11_string_abi != mine.cxx11_string_abi)
+    differs = "the std::string ABI (_GLIBCXX_USE_CXX11_ABI=" + std::to_string(theirs.cxx11_string_abi) +
+              " against " + std::to_string(mine.cxx11_string_abi) + ")";
+  else if (theirs.sdk_layout_bytes != mine.sdk_layout_bytes)
+    differs = "the size of the SDK's types (" + std::to_string(theirs.sdk_layout_bytes) + " bytes against " +
+              std::to_string(mine.sdk_layout_bytes) + ")";
+  if (!differs.empty()) {
+    dlclose(handle);
+    throw InputError("plugin library " + path + " was built with another " + differs +
+                     " than this Scincus: rebuild the plugin with the same compiler and flags");
   }
   registry.current_library = path;
   entry->register_plugins(registry);

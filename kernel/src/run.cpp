@@ -13,6 +13,7 @@
 
 #include "checkpoint.h"
 #include "scincus/error.h"
+#include "scincus/files.h"
 #include "scincus/scene.h"
 #include "scincus/version.h"
 #include "scincus/world.h"
@@ -22,17 +23,6 @@ namespace scincus {
 namespace {
 StepObserver g_observer;
 std::atomic<int> g_stop_requests{0};
-
-void make_dirs(const std::string& path) {
-  std::string partial;
-  for (size_t i = 0; i <= path.size(); ++i) {
-    if (i == path.size() || path[i] == '/') {
-      if (!partial.empty() && mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST)
-        throw InputError("cannot create output directory " + partial + ": " + std::strerror(errno));
-    }
-    if (i < path.size()) partial += path[i];
-  }
-}
 
 // Written then renamed, so a reader never sees half a file.
 void write_file_atomically(const std::string& path, const std::string& text) {
@@ -114,12 +104,13 @@ int stop_requests() { return g_stop_requests.load(); }
 RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const RunOptions& options) {
   auto wall_start = std::chrono::steady_clock::now();
   if (!options.output_dir.empty()) {
-    make_dirs(options.output_dir);
-    make_dirs(options.output_dir + "/series");
+    make_directories(options.output_dir);
+    make_directories(options.output_dir + "/series");
     if (!options.resume) write_file_atomically(options.output_dir + "/scene.resolved.yaml", scene.resolved_yaml);
   }
   WorldSettings settings = settings_from(scene.world);
   World world(settings, options.output_dir);
+  world.set_quiet(options.quiet);
   const std::string checkpoint_path = options.output_dir.empty() ? "" : options.output_dir + "/checkpoint.bin";
   std::string resume_payload;
   if (options.resume) {
@@ -161,6 +152,7 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
 
   // Setup errors are bad input (exit 2); nothing has run yet.
   for (auto* slot : all) {
+    summary.set_writer(&slot->label);
     try {
       slot->plugin->setup(world);
     } catch (const InputError&) {
@@ -169,12 +161,19 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
       throw InputError(slot->label + " could not set up: " + e.what());
     }
   }
+  summary.set_writer(nullptr);
+  // Set before a resumed run restores the plugins' keys, so the key keeps its place.
+  long long particles = 0;
+  for (auto& c : contacts) particles += dynamic_cast<ContactPlugin&>(*c.plugin).particle_count();
+  if (particles > 0) summary.set("particles", particles);
 
   std::string not_checkpointable;
   for (auto* slot : all)
     if (!slot->plugin->supports_checkpoint()) not_checkpointable = slot->label;
   if (!not_checkpointable.empty() && (options.checkpoint_every_s > 0 || options.resume))
-    throw InputError(not_checkpointable + " cannot be checkpointed yet: run without --checkpoint-every / --resume");
+    throw InputError(not_checkpointable +
+                     " does not support checkpoints (its plugin does not declare supports_checkpoint() with "
+                     "save_state/load_state): run without --checkpoint-every / --resume");
   auto save_checkpoint = [&] {
     if (checkpoint_path.empty() || !not_checkpointable.empty()) return;
     StateWriter out;
@@ -205,7 +204,9 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
       if (label != slot->label)
         throw InputError(checkpoint_path + ": checkpoint holds " + label + " where the scene has " + slot->label);
       StateReader part(blob.data(), blob.size(), checkpoint_path + " (" + label + ")");
+      summary.set_writer(&slot->label);
       slot->plugin->load_state(part);
+      summary.set_writer(nullptr);
       if (!part.at_end()) throw InputError(checkpoint_path + ": " + label + " left part of its state unread");
     }
   }
@@ -226,15 +227,12 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
     }
   }
 
-  long long particles = 0;
-  for (auto* c : contact_plugins) particles += c->particle_count();
-  if (particles > 0) summary.set("particles", particles);
 
   const long long steps = static_cast<long long>(std::llround(settings.duration_s / settings.dt_s));
   bool show_progress = options.progress && !options.quiet && isatty(STDERR_FILENO);
   Progress progress(show_progress, settings.duration_s);
-  std::vector<double> angles(world.robot().joints.size(), 0.0);
-  const RobotInfo& robot_info = world.robot();
+  const std::vector<JointHandle>& actuated = world.actuated_joints();
+  std::vector<double> angles(actuated.size(), 0.0);
   std::string failure;
   const char* status = "ok";
   const PluginSlot* acting = nullptr;
@@ -254,38 +252,44 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
         if (!checkpoint_path.empty() && not_checkpointable.empty())
           failure += "; checkpoint written: resume with `scincus run --resume " + options.output_dir + "`";
         else if (!not_checkpointable.empty())
-          failure += "; no checkpoint (" + not_checkpointable + " cannot be checkpointed yet)";
+          failure += "; no checkpoint (" + not_checkpointable + " does not support checkpoints)";
         break;
       }
       if (checkpoint_every_steps > 0 && step > 0 && step % checkpoint_every_steps == 0) save_checkpoint();
       if (gait_plugin) {
         acting = &gait[0];
-        angles.assign(robot_info.joints.size(), 0.0);
+        summary.set_writer(&acting->label);
+        angles.assign(actuated.size(), 0.0);
         gait_plugin->joint_angles_rad(world.time_s() + settings.dt_s, angles);
-        for (size_t j = 0; j < robot_info.joints.size(); ++j) {
+        for (size_t j = 0; j < actuated.size(); ++j) {
           if (!std::isfinite(angles[j]))
             throw SimulationError(gait[0].label + " returned a non-finite angle for joint " + std::to_string(j + 1));
-          world.set_joint_target(robot_info.joints[j], angles[j]);
+          world.set_joint_target(actuated[j], angles[j]);
         }
       }
       for (size_t i = 0; i < contact_plugins.size(); ++i) {
         acting = &contacts[i];
+        summary.set_writer(&acting->label);
         contact_plugins[i]->apply_forces(world);
         if (!world.pending_forces_finite())
           throw SimulationError(contacts[i].label + " applied a non-finite force or torque");
       }
       acting = nullptr;
+      summary.set_writer(nullptr);
       world.step_bodies();
       world.check_bodies();
       for (size_t i = 0; i < sensor_plugins.size(); ++i) {
         acting = &sensors[i];
+        summary.set_writer(&acting->label);
         sensor_plugins[i]->sample(world);
       }
       acting = nullptr;
+      summary.set_writer(nullptr);
       progress.update(world.time_s(), particles * world.step_index());
       if (g_observer) g_observer(world.time_s(), settings.duration_s);
     }
   } catch (const std::exception& e) {
+    summary.set_writer(nullptr);
     status = "failed";
     char where[96];
     std::snprintf(where, sizeof where, " after step %lld (t = %.6g s)", world.step_index(), world.time_s());
@@ -295,6 +299,7 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
 
   // Every plugin finishes, also after a failure, so what was computed is kept.
   for (auto* slot : all) {
+    summary.set_writer(&slot->label);
     try {
       slot->plugin->finish(world);
     } catch (const std::exception& e) {
@@ -304,6 +309,7 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
       }
     }
   }
+  summary.set_writer(nullptr);
   double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   summary.set("status", status);
   summary.set("sim_time_s", world.time_s());

@@ -1,5 +1,6 @@
 #include "scincus/summary.h"
 
+#include "scincus/error.h"
 #include "scincus/json_text.h"
 
 #include <cmath>
@@ -8,14 +9,21 @@
 namespace scincus {
 
 void Summary::put(const std::string& key, Entry value) {
-  for (auto& kv : entries_) {
-    if (kv.first == key) {
-      kv.second = std::move(value);
-      return;
-    }
+  const std::string& writer = writer_ ? *writer_ : kKernelWriter;
+  for (size_t i = 0; i < entries_.size(); ++i) {
+    if (entries_[i].first != key) continue;
+    // Two plugins writing one key would silently keep whichever came last.
+    if (writers_[i] != writer)
+      throw SimulationError("summary key '" + key + "' is written by both " + writers_[i] + " and " + writer +
+                            ": give one of them another name or turn it off");
+    entries_[i].second = std::move(value);
+    return;
   }
   entries_.emplace_back(key, std::move(value));
+  writers_.push_back(writer);
 }
+
+void Summary::set_writer(const std::string* writer) { writer_ = writer; }
 
 void Summary::set(const std::string& key, double value) { put(key, value); }
 void Summary::set(const std::string& key, long long value) { put(key, value); }
@@ -32,7 +40,8 @@ void Summary::add_warning(const std::string& text) {
       return;
     }
   }
-  put("warnings", std::vector<std::string>{text});
+  entries_.emplace_back("warnings", std::vector<std::string>{text});
+  writers_.push_back(kKernelWriter);  // a list every plugin appends to
 }
 
 const Summary::Entry* Summary::find(const std::string& key) const {

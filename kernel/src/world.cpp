@@ -2,6 +2,8 @@
 // this file: plugins see handles, poses and forces.
 #include "scincus/world.h"
 
+#include "scincus/files.h"
+
 #include <btBulletDynamicsCommon.h>
 #include <omp.h>
 #include <sys/stat.h>
@@ -104,7 +106,7 @@ struct World::Impl {
   struct JointRecord {
     RevoluteJointDesc desc;
     std::unique_ptr<btHingeConstraint> hinge;
-    btJointFeedback feedback;
+    btJointFeedback feedback{};
     double target_rad = 0.0;
     double torque_N_m = 0.0;
   };
@@ -116,11 +118,16 @@ struct World::Impl {
   std::string scene_name;
   std::vector<std::unique_ptr<btDefaultMotionState>> plane_states;
 
-  RobotInfo robot;
-  GaitInfo gait;
+  std::vector<JointHandle> actuated_joints;
+  bool quiet = false;
   bool resuming = false;
   std::vector<std::shared_ptr<SeriesFile>> series_files;
-  std::map<std::string, void*> services;
+  struct Service {
+    void* object = nullptr;
+    std::string owner;
+    std::shared_ptr<void> held;  // a published copy the World keeps
+  };
+  std::map<std::string, Service> services;
   Summary summary;
 
   BodyRecord& body(BodyHandle h) {
@@ -317,14 +324,13 @@ JointHandle World::create_revolute_joint(const RevoluteJointDesc& desc) {
   Impl& w = *impl_;
   auto& a = w.body(desc.parent);
   auto& b = w.body(desc.child);
-  Impl::JointRecord rec;
-  rec.desc = desc;
+  // Built in place: Bullet keeps a pointer to the record's feedback.
+  auto& stored = w.joints.emplace_back();
+  stored.desc = desc;
   Vec3 axis = desc.axis_local.normalized();
-  rec.hinge = std::make_unique<btHingeConstraint>(*a.rb, *b.rb, to_bt(desc.pivot_in_parent_m),
-                                                  to_bt(desc.pivot_in_child_m), to_bt(axis), to_bt(axis));
-  rec.hinge->enableFeedback(true);
-  w.joints.push_back(std::move(rec));
-  auto& stored = w.joints.back();
+  stored.hinge = std::make_unique<btHingeConstraint>(*a.rb, *b.rb, to_bt(desc.pivot_in_parent_m),
+                                                     to_bt(desc.pivot_in_child_m), to_bt(axis), to_bt(axis));
+  stored.hinge->enableFeedback(true);
   stored.hinge->setJointFeedback(&stored.feedback);
   stored.hinge->enableAngularMotor(true, 0.0, desc.max_torque_N_m * w.settings.dt_s);
   // Linked segments do not collide with each other (their end discs overlap).
@@ -381,15 +387,38 @@ const RevoluteJointDesc& World::joint_desc(JointHandle joint) const { return imp
 const std::string& World::scene_name() const { return impl_->scene_name; }
 void World::set_scene_name(const std::string& name) { impl_->scene_name = name; }
 
-void World::set_robot(const RobotInfo& robot) { impl_->robot = robot; }
-const RobotInfo& World::robot() const { return impl_->robot; }
-void World::set_gait(const GaitInfo& gait) { impl_->gait = gait; }
-const GaitInfo& World::gait() const { return impl_->gait; }
+void World::set_actuated_joints(const std::vector<JointHandle>& joints) { impl_->actuated_joints = joints; }
+const std::vector<JointHandle>& World::actuated_joints() const { return impl_->actuated_joints; }
 
-void World::set_service(const std::string& name, void* object) { impl_->services[name] = object; }
-void* World::service(const std::string& name) const {
-  auto it = impl_->services.find(name);
-  return it == impl_->services.end() ? nullptr : it->second;
+void World::offer_service_named(const char* type_name, void* object, const std::string& owner,
+                                std::shared_ptr<void> held) {
+  auto& slot = impl_->services[type_name];
+  if (slot.object && slot.object != object)
+    throw InputError("both " + slot.owner + " and " + owner + " offer the service " + type_name +
+                     ": a scene may hold only one of them");
+  slot.object = object;
+  slot.owner = owner;
+  slot.held = std::move(held);
+}
+
+void* World::find_service_named(const char* type_name) const {
+  auto it = impl_->services.find(type_name);
+  return it == impl_->services.end() ? nullptr : it->second.object;
+}
+
+void World::log(LogLevel level, const std::string& source, const std::string& text) const {
+  if (level == LogLevel::Info && impl_->quiet) return;
+  std::fprintf(stderr, "%s%s: %s\n", source.c_str(), level == LogLevel::Warning ? " (warning)" : "", text.c_str());
+}
+bool World::quiet() const { return impl_->quiet; }
+void World::set_quiet(bool quiet) { impl_->quiet = quiet; }
+
+std::string World::output_path(const std::string& relative_path) const {
+  if (impl_->output_dir.empty()) return "";
+  const std::string path = impl_->output_dir + "/" + relative_path;
+  const auto slash = path.rfind('/');
+  make_directories(path.substr(0, slash));
+  return path;
 }
 
 Summary& World::summary() { return impl_->summary; }
@@ -398,8 +427,7 @@ const std::string& World::output_dir() const { return impl_->output_dir; }
 Series World::open_series(const std::string& name, const std::vector<std::string>& columns) {
   if (impl_->output_dir.empty()) return Series("", columns);
   std::string dir = impl_->output_dir + "/series";
-  if (mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST)
-    throw SimulationError("cannot create " + dir + ": " + std::strerror(errno));
+  make_directories(dir);
   std::string path = dir + "/" + name + ".csv";
   if (impl_->resuming) {
     auto file = std::make_shared<SeriesFile>();

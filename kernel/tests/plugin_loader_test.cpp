@@ -35,6 +35,22 @@ TEST(PluginLoader, LoadsEveryLibraryOnThePath) {
     EXPECT_NE(registry.find("sensor", name), nullptr) << name;
 }
 
+TEST(PluginLoader, RefusesLibraryOfThisVersionBuiltWithAnotherStringAbi) {
+  scincus::Registry registry;
+  const std::string path = std::string(SCINCUS_BINARY_DIR) + "/test_plugins/wrong_abi/scincus_test_wrong_abi.so";
+  try {
+    scincus::load_plugin_library(registry, path);
+    FAIL() << "a library built with another std::string ABI was loaded";
+  } catch (const scincus::InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_NE(msg.find("std::string ABI (_GLIBCXX_USE_CXX11_ABI=0 against 1)"), std::string::npos) << msg;
+  }
+  EXPECT_TRUE(registry.all().empty());
+  // The same SDK's own plugins carry this build's ABI and load.
+  EXPECT_EQ(scincus::kernel_plugin_abi().cxx11_string_abi, 1);
+}
+
 TEST(PluginLoader, RefusesLibraryBuiltForAnotherSdkVersion) {
   scincus::Registry registry;
   const std::string path = std::string(SCINCUS_BINARY_DIR) + "/test_plugins/wrong_sdk/scincus_test_wrong_sdk.so";

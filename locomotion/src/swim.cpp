@@ -51,7 +51,7 @@ std::vector<Eigen::Vector2d> chain_centerline(const std::vector<double>& angles_
 }
 
 std::vector<Eigen::Vector2d> robot_centerline(const World& world, int samples_per_segment) {
-  const RobotInfo& robot = world.robot();
+  const RobotInfo& robot = robot_info(world);
   std::vector<Eigen::Vector2d> pts;
   const double half = 0.5 * robot.segment_length_m;
   for (size_t i = 0; i < robot.segments.size(); ++i) {
@@ -68,7 +68,7 @@ std::vector<Eigen::Vector2d> robot_centerline(const World& world, int samples_pe
 }
 
 Vec3 robot_center_of_mass(const World& world) {
-  const RobotInfo& robot = world.robot();
+  const RobotInfo& robot = robot_info(world);
   Vec3 sum = Vec3::Zero();
   double mass = 0.0;
   for (BodyHandle b : robot.segments) {

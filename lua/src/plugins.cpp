@@ -9,6 +9,7 @@
 #include "internal.h"
 #include "scincus/error.h"
 #include "scincus/plugin.h"
+#include "scincus/locomotion/robot.h"
 #include "scincus/world.h"
 
 namespace scincus {
@@ -107,7 +108,7 @@ class LuaGait : public GaitPlugin, LuaPluginBase {
       : LuaPluginBase(ctx, fn_ref, "Lua gait '" + name + "'", params) {}
 
   void setup(World& world) override {
-    joints_ = world.robot().joints.size();
+    joints_ = robot_info(world).joints.size();
     make_params_table();
     // The swim summary needs the gait's frequency and wave: taken from the
     // parameters of those names when the gait declares them.
@@ -120,7 +121,7 @@ class LuaGait : public GaitPlugin, LuaPluginBase {
       info.A_over_lambda = param_or(params_, "A_over_lambda", 0.0);
       info.ramp_cycles = param_or(params_, "ramp_cycles", info.ramp_cycles);
       info.start_s = param_or(params_, "start_s", 0.0);
-      world.set_gait(info);
+      publish_gait(world, info, instance_name);
     }
   }
 
@@ -261,7 +262,7 @@ class LuaSensor : public SensorPlugin, LuaPluginBase {
 
   // The state table a sensor function receives.
   static void push_state(lua_State* L, World& world) {
-    const RobotInfo& robot = world.robot();
+    const RobotInfo& robot = robot_info(world);
     lua_createtable(L, 0, 10);
     set_num(L, "t_s", world.time_s());
     set_num(L, "dt_s", world.dt_s());

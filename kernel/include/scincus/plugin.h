@@ -31,19 +31,22 @@ class SCINCUS_API PluginBase {
   /// Checkpoints (`--checkpoint-every`, `--resume`): everything beyond its
   /// parameters and the World's bodies that the plugin needs to continue
   /// bit-identically (accumulators, sample clocks, a bed's particles). A
-  /// resumed run calls setup() first, then load_state(). Plugins whose
-  /// behaviour depends only on parameters and the World keep the defaults.
+  /// resumed run calls setup() first, then load_state().
   virtual void save_state(StateWriter& out) const { (void)out; }
   virtual void load_state(StateReader& in) { (void)in; }
-  /// False for a plugin whose state cannot be saved yet: a run asked for
-  /// checkpoints is then refused before it starts, naming the plugin.
-  virtual bool supports_checkpoint() const { return true; }
+  /// A plugin is checkpointable only when it says so: override this to
+  /// return true once save_state/load_state hold all of its state (or it
+  /// has none beyond its parameters and the World). Otherwise a run asked
+  /// for checkpoints is refused before it starts, naming the plugin, rather
+  /// than resuming silently wrong.
+  virtual bool supports_checkpoint() const { return false; }
   /// The key of this instance in the scene ("dem", "com_tracker", ...).
   std::string instance_name;
 };
 
 /// Creates the bodies and joints of what the experiment drives: a robot, an
-/// intruder, a rod. Publishes them with World::set_robot.
+/// intruder, a rod. Robots that a gait drives call World::set_actuated_joints
+/// (locomotion robots publish_robot, scincus/locomotion/robot.h, which does it).
 class SCINCUS_API RobotPlugin : public PluginBase {};
 
 /// Prescribes joint angles.
@@ -70,7 +73,12 @@ class SCINCUS_API ContactPlugin : public PluginBase {
   virtual long long particle_count() const { return 0; }
 };
 
-/// Records. Called every step; samples at its own rate.
+/// Records. Called after every step with the World at the step's end time
+/// (the first call sees t = dt); samples at its own rate. The t = 0 sample
+/// convention: a sensor whose series starts at t = 0 writes that row in
+/// setup() (the World holds the initial state then), so every series begins
+/// at t = 0 (a resumed run cuts every series back to its checkpoint, so the
+/// row is not written twice).
 class SCINCUS_API SensorPlugin : public PluginBase {
  public:
   virtual void sample(World& world) = 0;

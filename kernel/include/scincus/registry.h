@@ -18,6 +18,7 @@
 
 #include "scincus/param.h"
 #include "scincus/plugin.h"
+#include "scincus/summary.h"
 #include "scincus/version.h"
 
 namespace scincus {
@@ -40,7 +41,7 @@ struct SCINCUS_API PluginInfo {
   std::string doc;      // one line
   std::vector<ParamDecl> params;
   PluginFactory factory;
-  std::string library;  // filled by the loader: the file it came from
+  std::string library{};  // filled by the loader: the file it came from
 };
 
 class SCINCUS_API Registry {
@@ -62,12 +63,44 @@ class SCINCUS_API Registry {
   std::map<std::pair<std::string, std::string>, PluginInfo> plugins_;
 };
 
-/// What `scincus_plugin_entry` returns.
+/// The C++ ABI a library was compiled for: the compiler's C++ ABI version,
+/// the std::string/std::list layout (_GLIBCXX_USE_CXX11_ABI) and the sizes
+/// of the SDK types that cross the boundary. Two builds of one SDK version
+/// with different flags differ here, and the loader says which part.
+struct SCINCUS_API PluginAbi {
+  int cxx_abi_version;
+  int cxx11_string_abi;
+  int sdk_layout_bytes;
+};
+#if defined(_GLIBCXX_USE_CXX11_ABI)
+#define SCINCUS_CXX11_STRING_ABI _GLIBCXX_USE_CXX11_ABI
+#else
+#define SCINCUS_CXX11_STRING_ABI -1
+#endif
+#define SCINCUS_PLUGIN_ABI                                                                           \
+  ::scincus::PluginAbi {                                                                             \
+    __GXX_ABI_VERSION, SCINCUS_CXX11_STRING_ABI,                                                      \
+        static_cast<int>(sizeof(::scincus::PluginInfo) + sizeof(::scincus::ParamDecl) +             \
+                         sizeof(::scincus::ParamSet) + sizeof(::scincus::Summary) + sizeof(std::string)) \
+  }
+
+/// What `scincus_plugin_entry` returns: plain C data, read field by field
+/// before any C++ object crosses. The plugin interface itself stays C++
+/// (PluginBase's virtual calls, ParamSet, std::string): a plugin is a C++
+/// class whose step methods the kernel calls directly, and a C table of
+/// function pointers around it would only move the same layout question one
+/// level down. So the entry states the SDK version (first, at a fixed
+/// offset, so any older or newer library can be read) and the C++ ABI it was
+/// built with, and the loader refuses a library where either differs.
 struct SCINCUS_API PluginLibraryEntry {
   int sdk_version;
+  PluginAbi abi;
   const char* library_name;
   void (*register_plugins)(Registry& registry);
 };
+
+/// This build's ABI, for comparison with a library's.
+SCINCUS_API PluginAbi kernel_plugin_abi();
 
 /// Loads every plugin library (`*.so` whose name starts with "scincus_") in the
 /// given folders, in order; a folder that does not exist is skipped.
@@ -90,8 +123,8 @@ SCINCUS_API Registry& default_registry(const std::vector<std::string>& extra_fol
   static void scincus_register_##library(::scincus::Registry& registry);                 \
   extern "C" __attribute__((visibility("default"))) const ::scincus::PluginLibraryEntry* \
   scincus_plugin_entry() {                                                                \
-    static const ::scincus::PluginLibraryEntry entry{SCINCUS_SDK_VERSION, #library,       \
-                                                     &scincus_register_##library};        \
+    static const ::scincus::PluginLibraryEntry entry{SCINCUS_SDK_VERSION, SCINCUS_PLUGIN_ABI, \
+                                                     #library, &scincus_register_##library}; \
     return &entry;                                                                        \
   }                                                                                       \
   static void scincus_register_##library(::scincus::Registry& registry)

@@ -2,6 +2,7 @@
 // Everything a plugin may include.
 #include "scincus/body.h"
 #include "scincus/error.h"
+#include "scincus/files.h"
 #include "scincus/math.h"
 #include "scincus/param.h"
 #include "scincus/plugin.h"

@@ -31,9 +31,17 @@ class SCINCUS_API Summary {
 
   std::string to_json() const;  // non-finite numbers become null
 
+  /// The run sets who is writing (a plugin's label, "sensor plugin 'name'")
+  /// before each call into a plugin; a key written by two writers is an
+  /// error naming both (SimulationError). nullptr: the kernel.
+  void set_writer(const std::string* writer);
+
  private:
+  inline static const std::string kKernelWriter = "the kernel";
   void put(const std::string& key, Entry value);
   std::vector<std::pair<std::string, Entry>> entries_;
+  std::vector<std::string> writers_;  // who wrote each entry
+  const std::string* writer_ = nullptr;
 };
 
 }  // namespace scincus

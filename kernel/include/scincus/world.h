@@ -14,29 +14,6 @@
 
 namespace scincus {
 
-/// What the robot plugin built, for gaits and sensors. Segments run from the
-/// head (index 0) to the tail; joints[i] links segments[i] and segments[i+1].
-struct SCINCUS_API RobotInfo {
-  std::vector<BodyHandle> segments;
-  std::vector<JointHandle> joints;
-  double length_m = 0.0;  // overall body length
-  double width_m = 0.0;
-  double height_m = 0.0;
-  double mass_kg = 0.0;
-  double segment_length_m = 0.0;  // length / N: joint to joint
-};
-
-/// What the gait prescribes, for sensors and the swim summary.
-struct SCINCUS_API GaitInfo {
-  bool present = false;
-  double frequency_hz = 0.0;
-  double wavelengths_on_body = 1.0;  // xi
-  double amplitude_rad = 0.0;        // beta0
-  double A_over_lambda = 0.0;        // the calibration target (0 if beta0 was given)
-  double ramp_cycles = 1.0;          // cycles over which the amplitude ramps in
-  double start_s = 0.0;              // the gait starts (ramps in from rest) at this time
-};
-
 struct SCINCUS_API WorldSettings {
   double dt_s = 1e-3;
   double duration_s = 1.0;
@@ -105,23 +82,50 @@ class SCINCUS_API World {
   int rigid_plane_count() const;
   const RigidPlaneDesc& rigid_plane(int index) const;
 
-  // What plugins share.
-  void set_robot(const RobotInfo& robot);
-  const RobotInfo& robot() const;
-  void set_gait(const GaitInfo& gait);
-  const GaitInfo& gait() const;
-  /// Named objects a plugin offers others (the DEM bed's particles for the
-  /// camera, for instance). The owner keeps the object alive for the run.
-  void set_service(const std::string& name, void* object);
-  void* service(const std::string& name) const;
+  /// The joints the gait drives, head to tail: the robot plugin sets them in
+  /// its setup; GaitPlugin::joint_angles_rad gets one angle per joint.
+  void set_actuated_joints(const std::vector<JointHandle>& joints);
+  const std::vector<JointHandle>& actuated_joints() const;
+
+  /// Typed objects a plugin offers others for the run: the DEM bed's
+  /// particles, the robot's geometry, the gait's shape. A service type names
+  /// itself and its layout version,
+  ///   struct BedView { static constexpr const char* kServiceName = "scincus.dem.BedView/3"; ... };
+  /// so a plugin built against another layout finds nothing instead of
+  /// misreading it. The owner keeps the object alive for the run; one owner
+  /// per type (a second offer of the same type is an error naming both).
   template <class T>
-  T* service_as(const std::string& name) const { return static_cast<T*>(service(name)); }
+  void offer_service(T* object, const std::string& owner) {
+    offer_service_named(T::kServiceName, object, owner);
+  }
+  /// Offers a copy of `value` that the World keeps for the run (plain value
+  /// services: the robot's geometry, the gait's shape); returns it.
+  template <class T>
+  T& publish_service(T value, const std::string& owner) {
+    auto held = std::make_shared<T>(std::move(value));
+    T* object = held.get();
+    offer_service_named(T::kServiceName, object, owner, std::move(held));
+    return *object;
+  }
+  /// The service of type T, or nullptr when no plugin offers one.
+  template <class T>
+  T* find_service() const { return static_cast<T*>(find_service_named(T::kServiceName)); }
+
+  /// A line for the user on stderr, prefixed with the plugin's name;
+  /// LogLevel::Info is silent under --quiet, warnings never are.
+  enum class LogLevel { Info, Warning };
+  void log(LogLevel level, const std::string& source, const std::string& text) const;
+  bool quiet() const;
+  void set_quiet(bool quiet);
 
   // Outputs.
   const std::string& scene_name() const;
   void set_scene_name(const std::string& name);
   Summary& summary();
   const std::string& output_dir() const;  // empty: no files written
+  /// output_dir()/relative_path with its parent folders created; empty when
+  /// the run writes no files. Throws InputError when a folder cannot be made.
+  std::string output_path(const std::string& relative_path) const;
   /// Opens series/<name>.csv; with no output directory the series discards rows.
   Series open_series(const std::string& name, const std::vector<std::string>& columns);
   int threads() const;
@@ -149,6 +153,9 @@ class SCINCUS_API World {
   Impl& impl() { return *impl_; }
 
  private:
+  void offer_service_named(const char* type_name, void* object, const std::string& owner,
+                           std::shared_ptr<void> held = nullptr);
+  void* find_service_named(const char* type_name) const;
   std::unique_ptr<Impl> impl_;
 };
 

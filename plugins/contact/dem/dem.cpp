@@ -62,6 +62,7 @@ BodyState body_state(const World& world, BodyHandle h) {
 
 class Dem : public ContactPlugin {
  public:
+  bool supports_checkpoint() const override { return true; }
   explicit Dem(const ParamSet& p) : p_(p) {}
 
   void setup(World& world) override {
@@ -113,7 +114,7 @@ class Dem : public ContactPlugin {
     walls_.side_x = c.side_x;
     walls_.side_y = c.side_y;
     walls_.mean_diameter_m = pd_m_;
-    world.set_service("dem.walls", &walls_);
+    world.offer_service(&walls_, instance_name);
     // Before the (long) bed preparation.
     check_bodies_inside_container(world);
     check_planned_clearance(world);
@@ -170,7 +171,7 @@ class Dem : public ContactPlugin {
       // auto: a robot with a gait relaxes in the bed before it moves (it can
       // grow meanwhile); an intruder or a dragged rod moves from the start
       const std::string& insertion = p_.choice("insertion");
-      const bool grow = insertion == "grow" || (insertion == "auto" && world.gait().present);
+      const bool grow = insertion == "grow" || (insertion == "auto" && gait_info(world).present);
       if (grow) start_growing_bodies(world);
       else remove_overlapping(world);
     }
@@ -179,14 +180,14 @@ class Dem : public ContactPlugin {
     // a resumed run computes it from the same starting bed, so its summary keeps the key's place
     if (poured_ && !bodies_.empty()) report_shell(world, "shell_packing_fraction_start", shell_start_);
 
-    sum.set("particles", static_cast<long long>(engine_->count()));
+    // "particles" is the kernel's (the sum of every contact plugin's particle_count()).
     sum.set("dem_law", engine_->law_description());
     sum.set("dem_mean_diameter_m", pd_m_);
     update_view();
-    world.set_service("dem.bed", &view_);
+    world.offer_service(&view_, instance_name);
     body_loads_.loads = &engine_->body_loads();
     body_loads_.handles = &handles_;
-    world.set_service("dem.body_loads", &body_loads_);
+    world.offer_service(&body_loads_, instance_name);
     snapshot_every_ = p_.real("snapshot_interval_s");
     if (snapshot_every_ > 0 && !world.resuming()) write_snapshot(world);
     // Checked here, on the starting state, so that a resumed run (whose
@@ -250,8 +251,8 @@ class Dem : public ContactPlugin {
 
   void apply_forces(World& world) override {
     // the bed around the bodies once it has relaxed, as the gait starts
-    if (poured_ && !bodies_.empty() && !shell_reported_ && world.gait().present &&
-        world.time_s() >= world.gait().start_s - 0.5 * world.dt_s()) {
+    if (poured_ && !bodies_.empty() && !shell_reported_ && gait_info(world).present &&
+        world.time_s() >= gait_info(world).start_s - 0.5 * world.dt_s()) {
       report_shell(world, "shell_packing_fraction_relaxed", shell_relaxed_);
       shell_reported_ = true;
     }
@@ -351,7 +352,7 @@ class Dem : public ContactPlugin {
     for (int b = 0; b < world.body_count(); ++b) {
       const BodyDesc& d = world.body_desc(world.body(b));
       const Pose pose = world.body_pose(world.body(b));
-      Vec3 half;
+      Vec3 half = Vec3::Zero();
       switch (d.shape.kind) {
         case ShapeKind::Sphere: half = Vec3::Constant(d.shape.radius_m); break;
         case ShapeKind::Box: half = d.shape.half_extents_m; break;
@@ -450,8 +451,8 @@ class Dem : public ContactPlugin {
     // f * lambda for the whole time the gait runs: an upper bound at full
     // amplitude) along its head's direction, inside the band its outline
     // sweeps across that direction (docs/model.md §4 shape, predict_swim_envelope).
-    const RobotInfo& robot = world.robot();
-    const GaitInfo& gait = world.gait();
+    const RobotInfo& robot = robot_info(world);
+    const GaitInfo& gait = gait_info(world);
     if (gait.present && gait.frequency_hz > 0 && !robot.segments.empty() &&
         !world.body_desc(robot.segments.front()).kinematic) {
       const SwimEnvelope env = predict_swim_envelope(gait, static_cast<int>(robot.segments.size()),
@@ -507,7 +508,7 @@ class Dem : public ContactPlugin {
   // pushing the bed aside, so no void shell is left around them.
   void start_growing_bodies(World& world) {
     grow_s_ = p_.real("grow_s");
-    const GaitInfo& gait = world.gait();
+    const GaitInfo& gait = gait_info(world);
     if (gait.present && gait.start_s < grow_s_ - 1e-12) {
       char msg[256];
       std::snprintf(msg, sizeof msg,
@@ -634,7 +635,7 @@ class Dem : public ContactPlugin {
   BedView view_;
   std::vector<BodyState> bodies_;
   dem::Container cfg_container_;
-  ContainerWalls walls_;  // world service "dem.walls" (the swim summary's clearance)
+  ContainerWalls walls_;  // a World service (the swim summary's clearance)
   std::vector<BodyHandle> handles_;
   std::string cache_path_;
   double pd_m_ = 0.00587, fill_m_ = 0, surface_z_ = NAN;

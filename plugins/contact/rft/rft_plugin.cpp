@@ -1,5 +1,7 @@
 #include "rft_plugin.h"
 
+#include <scincus/locomotion/robot.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -169,7 +171,7 @@ void RftContact::setup(World& world) {
     throw p_.error("depth_scaling", "linear depth scaling needs `plane.reference_depth_m` in medium '" +
                                         medium_.path + "' (or depth_scaling: none)");
   const double el = p_.real("element_length_m");
-  const RobotInfo& robot = world.robot();
+  const RobotInfo& robot = robot_info(world);
   const bool robot_only = p_.choice("bodies") == "robot";
   for (int b = 0; b < world.body_count(); ++b) {
     const BodyHandle h = world.body(b);

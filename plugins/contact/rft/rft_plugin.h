@@ -33,6 +33,7 @@ double shape_height_m(const Shape& shape);
 
 class RftContact : public ContactPlugin {
  public:
+  bool supports_checkpoint() const override { return true; }
   explicit RftContact(const ParamSet& p);
   void setup(World& world) override;
   double max_stable_dt_s(const World& world) const override;

@@ -6,6 +6,7 @@ namespace scincus::contact {
 
 class RigidFloor : public ContactPlugin {
  public:
+  bool supports_checkpoint() const override { return true; }
   explicit RigidFloor(const ParamSet& p)
       : height_m_(p.real("height_m")), friction_(p.real("friction")),
         forward_to_lateral_(p.real("forward_to_lateral")) {}

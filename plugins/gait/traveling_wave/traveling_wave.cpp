@@ -8,7 +8,7 @@
 namespace scincus::gait {
 
 void TravelingWave::setup(World& world) {
-  segments_ = static_cast<int>(world.robot().segments.size());
+  segments_ = static_cast<int>(robot_info(world).segments.size());
   if (segments_ < 2) throw source_.error("type", "the traveling_wave gait needs a robot with joints");
   if (params_.amplitude_rad > 0) {
     beta0_ = params_.amplitude_rad;
@@ -27,7 +27,7 @@ void TravelingWave::setup(World& world) {
   info.A_over_lambda = params_.amplitude_rad > 0 ? 0.0 : params_.A_over_lambda;
   info.ramp_cycles = params_.ramp_cycles;
   info.start_s = params_.start_s;
-  world.set_gait(info);
+  publish_gait(world, info, instance_name);
 }
 
 void TravelingWave::joint_angles_rad(double t_abs_s, std::vector<double>& angles_rad) {

@@ -2,6 +2,7 @@
 // Open-loop travelling wave, head to tail (docs/model.md §4):
 //   beta(i, t) = beta0 * xi * sin(2 pi xi i / N - 2 pi f t),  i = 1..N-1
 // with the amplitude ramped in smoothly over the first `ramp_cycles`.
+#include <scincus/locomotion/robot.h>
 #include <scincus/scincus.h>
 
 namespace scincus::gait {
@@ -17,6 +18,7 @@ struct TravelingWaveParams {
 
 class TravelingWave : public GaitPlugin {
  public:
+  bool supports_checkpoint() const override { return true; }
   explicit TravelingWave(const TravelingWaveParams& params, ParamSet source)
       : params_(params), source_(std::move(source)) {}
   void setup(World& world) override;

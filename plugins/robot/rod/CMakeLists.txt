@@ -1,1 +1,1 @@
-scincus_add_plugin(rod SOURCES rod.cpp)
+scincus_add_plugin(rod SOURCES rod.cpp LIBRARIES scincus_locomotion)

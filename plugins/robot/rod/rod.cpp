@@ -2,6 +2,7 @@
 // dragged at constant speed through the medium at a fixed depth, its axis at
 // the angle psi to the velocity. The drag relations of RFT are measured with
 // it (sensor/drag_force).
+#include <scincus/locomotion/robot.h>
 #include <scincus/scincus.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@ namespace scincus::robot {
 
 class Rod : public RobotPlugin {
  public:
+  bool supports_checkpoint() const override { return true; }
   explicit Rod(const ParamSet& p) : p_(p) {}
 
   void setup(World& world) override {
@@ -40,7 +42,7 @@ class Rod : public RobotPlugin {
     info.height_m = d.shape.height_m;
     info.mass_kg = d.mass_kg;
     info.segment_length_m = d.shape.length_m;
-    world.set_robot(info);
+    publish_robot(world, info, instance_name);
     velocity_ = d.linear_velocity_m_s;
   }
 

@@ -1,1 +1,1 @@
-scincus_add_plugin(segmented SOURCES segmented.cpp register.cpp)
+scincus_add_plugin(segmented SOURCES segmented.cpp register.cpp LIBRARIES scincus_locomotion)

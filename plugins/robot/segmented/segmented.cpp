@@ -72,7 +72,7 @@ void SegmentedRobot::setup(World& world) {
     j.max_torque_N_m = p.max_torque_N_m;
     info.joints.push_back(world.create_revolute_joint(j));
   }
-  world.set_robot(info);
+  publish_robot(world, info, instance_name);
 }
 
 }  // namespace scincus::robot

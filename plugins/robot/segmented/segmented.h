@@ -1,6 +1,7 @@
 #pragma once
 // The limbless robot of docs/model.md §3: N rigid segments in a chain, head at +x,
 // joined by N-1 actuated revolute joints with vertical axes.
+#include <scincus/locomotion/robot.h>
 #include <scincus/scincus.h>
 
 namespace scincus::robot {
@@ -22,6 +23,7 @@ std::vector<ParamDecl> segmented_param_decls();
 
 class SegmentedRobot : public RobotPlugin {
  public:
+  bool supports_checkpoint() const override { return true; }
   explicit SegmentedRobot(const SegmentedParams& params) : params_(params) {}
   void setup(World& world) override;
 

@@ -1,1 +1,1 @@
-scincus_add_plugin(sphere_intruder SOURCES sphere_intruder.cpp)
+scincus_add_plugin(sphere_intruder SOURCES sphere_intruder.cpp LIBRARIES scincus_locomotion)

@@ -5,12 +5,14 @@
 // `gap_m` above it. The bed surface height is a parameter (the robot is set up
 // before the contact plugins).
 #include <cmath>
+#include <scincus/locomotion/robot.h>
 #include <scincus/scincus.h>
 
 namespace scincus::robot {
 
 class SphereIntruder : public RobotPlugin {
  public:
+  bool supports_checkpoint() const override { return true; }
   explicit SphereIntruder(const ParamSet& p) : p_(p) {}
 
   void setup(World& world) override {
@@ -42,7 +44,7 @@ class SphereIntruder : public RobotPlugin {
     info.segments.push_back(world.create_body(b));
     info.length_m = info.width_m = info.height_m = d;
     info.mass_kg = b.mass_kg;
-    world.set_robot(info);
+    publish_robot(world, info, instance_name);
     Summary& s = world.summary();
     s.set("intruder_start_speed_m_s", -v0);
     s.set("intruder_impact_speed_m_s", std::sqrt(v0 * v0 + 2 * g * h));

@@ -10,10 +10,11 @@
 //
 // Summary: peak_acceleration_g (largest |specific force| / g),
 // peak_acceleration_time_s, penetration_depth_m: the deepest the body's lowest
-// point went below the levelled bed surface (service "dem.bed" surface_z; NaN
+// point went below the levelled bed surface (the World service dem::BedView, surface_z; NaN
 // when there is no prepared bed).
 #include <cmath>
 #include <limits>
+#include <scincus/locomotion/robot.h>
 #include <scincus/scincus.h>
 
 #include "scincus/dem/types.h"
@@ -44,11 +45,12 @@ double lowest_offset(const BodyDesc& d, const Pose& pose) {
 
 class Accelerometer : public SensorPlugin {
  public:
+  bool supports_checkpoint() const override { return true; }
   explicit Accelerometer(const ParamSet& p) : clock_(p.real("rate_hz")), body_name_(p.string("body")) {}
 
   void setup(World& world) override {
     if (body_name_.empty()) {
-      if (!world.robot().segments.empty()) body_ = world.robot().segments[0];
+      if (!robot_info(world).segments.empty()) body_ = robot_info(world).segments[0];
       else if (world.body_count() > 0) body_ = world.body(0);
     } else {
       body_ = world.find_body(body_name_);
@@ -57,7 +59,7 @@ class Accelerometer : public SensorPlugin {
       throw InputError(body_name_.empty() ? "accelerometer: the scene has no body"
                                           : "accelerometer: no body named '" + body_name_ + "'");
     mass_ = world.body_desc(body_).mass_kg;
-    bed_ = world.service_as<dem::BedView>("dem.bed");
+    bed_ = world.find_service<dem::BedView>();
     series_ = world.open_series(instance_name, {"t_s", "z_m", "vz_m_s", "ax_g", "ay_g", "az_g", "a_g",
                                                 "az_kinematic_g", "depth_m"});
     prev_v_ = world.body_linear_velocity(body_);

@@ -1,5 +1,5 @@
 // Collision sensor for the validation scenes: watches one particle of the DEM
-// bed (service "dem.bed") against another particle or against the container
+// bed (World service dem::BedView) against another particle or against the container
 // wall nearest to it, and reports the first contact's coefficient of
 // restitution and duration.
 //
@@ -19,10 +19,11 @@ namespace scincus::sensors {
 
 class Collision : public SensorPlugin {
  public:
+  bool supports_checkpoint() const override { return true; }
   explicit Collision(const ParamSet& p) : a_(p.integer("particle")), b_(p.integer("other")) {}
 
   void setup(World& world) override {
-    bed_ = world.service_as<dem::BedView>("dem.bed");
+    bed_ = world.find_service<dem::BedView>();
     if (!bed_) throw InputError("collision sensor: needs a dem contact plugin (no 'dem.bed' service)");
     if (a_ < 0 || a_ >= bed_->count || b_ >= bed_->count)
       throw InputError("collision sensor: particle index out of range (the bed has " +

@@ -6,6 +6,7 @@ namespace scincus::sensors {
 
 class ComTracker : public SensorPlugin {
  public:
+  bool supports_checkpoint() const override { return true; }
   explicit ComTracker(const ParamSet& p) : clock_(p.real("rate_hz")) {}
   void setup(World& world) override {
     series_ = world.open_series(instance_name, {"t_s", "x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s"});
@@ -13,7 +14,7 @@ class ComTracker : public SensorPlugin {
   }
   void sample(World& world) override {
     if (!clock_.due(world.time_s())) return;
-    const RobotInfo& robot = world.robot();
+    const RobotInfo& robot = robot_info(world);
     Vec3 com = robot_center_of_mass(world);
     Vec3 v = Vec3::Zero();
     double mass = 0;

@@ -1,6 +1,7 @@
 // The drag on a body moved through a medium (the rod of robot/rod): the force
 // the contact plugins put on it, resolved along and across its velocity and
 // along and across its own axis, averaged over a steady window.
+#include <scincus/locomotion/robot.h>
 #include <scincus/scincus.h>
 
 #include <cmath>
@@ -11,13 +12,14 @@ namespace scincus::sensors {
 
 class DragForce : public SensorPlugin {
  public:
+  bool supports_checkpoint() const override { return true; }
   explicit DragForce(const ParamSet& p) : p_(p), clock_(p.real("rate_hz")) {}
 
   void setup(World& world) override {
     const std::string& name = p_.string("body");
     if (name.empty()) {
-      if (world.robot().segments.empty()) throw p_.error("body", "no robot in the scene: name the body");
-      body_ = world.robot().segments[0];
+      if (robot_info(world).segments.empty()) throw p_.error("body", "no robot in the scene: name the body");
+      body_ = robot_info(world).segments[0];
     } else {
       body_ = world.find_body(name);
       if (!body_.valid()) throw p_.error("body", "no body named '" + name + "'");
@@ -32,7 +34,7 @@ class DragForce : public SensorPlugin {
     }
     // A segment prism's straight part alone: the drag per unit length without
     // the end caps (from the DEM bed's split of the force, where present).
-    loads_ = world.service_as<dem::BodyLoadsView>("dem.body_loads");
+    loads_ = world.find_service<dem::BodyLoadsView>();
     straight_m_ = s.kind == ShapeKind::SegmentPrism ? s.length_m : 0.0;
     const double duration = world.settings().duration_s;
     from_s_ = p_.real("average_from_s");

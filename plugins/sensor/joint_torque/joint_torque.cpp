@@ -14,10 +14,11 @@ namespace scincus::sensors {
 
 class JointTorque : public SensorPlugin {
  public:
+  bool supports_checkpoint() const override { return true; }
   explicit JointTorque(const ParamSet& p) : clock_(p.real("rate_hz")) {}
 
   void setup(World& world) override {
-    const size_t n = world.robot().joints.size();
+    const size_t n = robot_info(world).joints.size();
     std::vector<std::string> cols{"t_s"};
     for (size_t j = 1; j <= n; ++j) {
       cols.push_back("angle_rad_" + std::to_string(j));
@@ -31,7 +32,7 @@ class JointTorque : public SensorPlugin {
   }
 
   void sample(World& world) override {
-    const auto& joints = world.robot().joints;
+    const auto& joints = robot_info(world).joints;
     const double t = world.time_s();
     // Tracking error is accumulated every step, not only at the sampling rate.
     for (JointHandle j : joints) {
@@ -40,9 +41,9 @@ class JointTorque : public SensorPlugin {
       max_err_ = std::max(max_err_, std::fabs(err));
       ++err_count_;
     }
-    CycleWindow window = measurement_window(world.gait(), world.settings().duration_s, world.dt_s());
+    CycleWindow window = measurement_window(gait_info(world), world.settings().duration_s, world.dt_s());
     bool in_window = window.cycles > 0 ? window.contains(t) : true;
-    const double f = world.gait().present ? world.gait().frequency_hz : 0.0;
+    const double f = gait_info(world).present ? gait_info(world).frequency_hz : 0.0;
     if (in_window) {
       // The phase is counted from the window's start: small arguments for sin/cos.
       const double phase = 2 * kPi * f * (t - window.start_s);

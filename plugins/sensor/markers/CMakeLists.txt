@@ -1,1 +1,1 @@
-scincus_add_plugin(markers SOURCES markers.cpp)
+scincus_add_plugin(markers SOURCES markers.cpp LIBRARIES scincus_locomotion)

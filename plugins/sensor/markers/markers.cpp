@@ -1,10 +1,12 @@
 // Head and tail markers (the masts on the first and last segment, docs/model.md §5).
+#include <scincus/locomotion/robot.h>
 #include <scincus/scincus.h>
 
 namespace scincus::sensors {
 
 class Markers : public SensorPlugin {
  public:
+  bool supports_checkpoint() const override { return true; }
   explicit Markers(const ParamSet& p) : clock_(p.real("rate_hz")) {}
   void setup(World& world) override {
     series_ = world.open_series(instance_name, {"t_s", "head_x_m", "head_y_m", "head_z_m", "tail_x_m",
@@ -13,7 +15,7 @@ class Markers : public SensorPlugin {
   }
   void sample(World& world) override {
     if (!clock_.due(world.time_s())) return;
-    const RobotInfo& robot = world.robot();
+    const RobotInfo& robot = robot_info(world);
     if (robot.segments.empty()) return;
     // Masts stand at the free ends of the head and the tail, on the top face.
     const double half = 0.5 * robot.segment_length_m, top = 0.5 * robot.height_m;

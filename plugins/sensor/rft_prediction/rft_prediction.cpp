@@ -2,6 +2,7 @@
 // efficiency) for the scene's robot and travelling-wave gait, written to the
 // summary beside whatever the scene's contacts give.
 #include <scincus/locomotion/wave_shape.h>
+#include <scincus/locomotion/robot.h>
 #include <scincus/scincus.h>
 
 #include <algorithm>
@@ -16,6 +17,7 @@ namespace {
 
 class RftPrediction : public SensorPlugin {
  public:
+  bool supports_checkpoint() const override { return true; }
   explicit RftPrediction(const ParamSet& p) : p_(p) {}
   void setup(World& world) override;
   void sample(World&) override {}
@@ -48,8 +50,8 @@ std::vector<ParamDecl> prediction_param_decls() {
 void RftPrediction::setup(World& world) {
   const Medium medium = load_medium_param(p_, "medium");
   if (!medium.has_plane) throw p_.error("medium", "medium '" + medium.path + "' has no `plane` law");
-  const RobotInfo& robot = world.robot();
-  const GaitInfo& gait = world.gait();
+  const RobotInfo& robot = robot_info(world);
+  const GaitInfo& gait = gait_info(world);
   if (robot.segments.empty()) throw p_.error("type", "rft_prediction needs a robot");
   if (!gait.present || !(gait.frequency_hz > 0))
     throw p_.error("type", "rft_prediction needs a travelling-wave gait (frequency, wavelengths, amplitude)");

@@ -12,10 +12,11 @@ namespace scincus::sensors {
 
 class SegmentForces : public SensorPlugin {
  public:
+  bool supports_checkpoint() const override { return true; }
   explicit SegmentForces(const ParamSet& p) : clock_(p.real("rate_hz")) {}
 
   void setup(World& world) override {
-    const size_t n = world.robot().segments.size();
+    const size_t n = robot_info(world).segments.size();
     std::vector<std::string> cols{"t_s"};
     for (size_t s = 1; s <= n; ++s) {
       cols.push_back("along_N_" + std::to_string(s));
@@ -29,9 +30,9 @@ class SegmentForces : public SensorPlugin {
   }
 
   void sample(World& world) override {
-    const RobotInfo& robot = world.robot();
+    const RobotInfo& robot = robot_info(world);
     const double t = world.time_s();
-    const CycleWindow window = measurement_window(world.gait(), world.settings().duration_s, world.dt_s());
+    const CycleWindow window = measurement_window(gait_info(world), world.settings().duration_s, world.dt_s());
     const bool in_window = window.cycles > 0 && window.contains(t);
     const bool due = clock_.due(t);
     if (!in_window && !due) return;

@@ -1,8 +1,9 @@
 #pragma once
-// Captures a World (bodies, robot, gait, the DEM bed of service "dem.bed")
+// Captures a World (bodies, robot, gait, the DEM bed , World service dem::BedView)
 // into the snapshot structures of snapshot_format.h. Shared by the
 // `snapshots` sensor (which writes them) and the `camera` sensor (which
 // renders them), so a live frame and a replayed one are drawn from the same data.
+#include <scincus/locomotion/robot.h>
 #include <scincus/scincus.h>
 
 #include <cmath>
@@ -13,13 +14,13 @@
 namespace scincus::snapshots {
 
 /// The DEM bed, if the scene has one (null otherwise).
-inline const dem::BedView* find_bed(const World& world) { return world.service_as<dem::BedView>("dem.bed"); }
+inline const dem::BedView* find_bed(const World& world) { return world.find_service<dem::BedView>(); }
 
 /// `extra_planes` are added to the world's rigid planes.
 inline Header capture_header(const World& world, const std::vector<Plane>& extra_planes = {}) {
   Header h;
   h.scene = world.scene_name().empty() ? std::string("scene") : world.scene_name();
-  const RobotInfo& robot = world.robot();
+  const RobotInfo& robot = robot_info(world);
   std::vector<bool> is_robot(world.body_count(), false);
   for (BodyHandle b : robot.segments) {
     if (b.index >= 0 && b.index < world.body_count()) is_robot[b.index] = true;
@@ -43,7 +44,7 @@ inline Header capture_header(const World& world, const std::vector<Plane>& extra
   h.robot_width = robot.width_m;
   h.robot_height = robot.height_m;
   h.segment_length = robot.segment_length_m;
-  const GaitInfo& g = world.gait();
+  const GaitInfo& g = gait_info(world);
   h.has_gait = g.present ? 1 : 0;
   h.gait_frequency_hz = g.frequency_hz;
   h.gait_wavelengths = g.wavelengths_on_body;

@@ -15,23 +15,24 @@ namespace scincus::sensors {
 
 class SwimSummary : public SensorPlugin {
  public:
+  bool supports_checkpoint() const override { return true; }
   explicit SwimSummary(const ParamSet& p) : clock_(p.real("rate_hz")) {}
 
   void setup(World& world) override {
     series_ = world.open_series(instance_name, {"t_s", "com_x_m", "com_y_m", "com_z_m", "wavelength_m",
                                                 "A_over_lambda", "lift_N"});
     x0_ = robot_center_of_mass(world).x();
-    walls_ = world.service_as<ContainerWalls>("dem.walls");
+    walls_ = world.find_service<ContainerWalls>();
     sample(world);
   }
 
   void sample(World& world) override {
-    const RobotInfo& robot = world.robot();
+    const RobotInfo& robot = robot_info(world);
     if (robot.segments.empty()) return;
     if (walls_) track_clearance(world);
     if (!clock_.due(world.time_s())) return;
     Vec3 com = robot_center_of_mass(world);
-    WaveShape shape = measure_wave_shape(robot_centerline(world), world.gait().wavelengths_on_body);
+    WaveShape shape = measure_wave_shape(robot_centerline(world), gait_info(world).wavelengths_on_body);
     double lift = 0.0;  // vertical force the contacts put on the body
     for (BodyHandle b : robot.segments) lift += world.body_applied_force(b).z();
     Sample s{world.time_s(), com.x(), shape.wavelength_m, lift};
@@ -41,10 +42,10 @@ class SwimSummary : public SensorPlugin {
 
   void finish(World& world) override {
     Summary& out = world.summary();
-    const RobotInfo& robot = world.robot();
+    const RobotInfo& robot = robot_info(world);
     if (samples_.empty() || robot.segments.empty()) return;
     out.set("net_displacement_body_lengths", (robot_center_of_mass(world).x() - x0_) / robot.length_m);
-    const GaitInfo& gait = world.gait();
+    const GaitInfo& gait = gait_info(world);
     // A window ending after the last sample reads the body where the run stopped.
     const double t_end = world.time_s(), x_end = robot_center_of_mass(world).x();
     auto x_at_or_end = [&](double t) {
@@ -141,9 +142,9 @@ class SwimSummary : public SensorPlugin {
   // Every step of the measured cycles (of the whole run when it has none):
   // the smallest gap between any segment, in its exact shape, and each wall.
   void track_clearance(const World& world) {
-    CycleWindow window = measurement_window(world.gait(), world.settings().duration_s, world.dt_s());
+    CycleWindow window = measurement_window(gait_info(world), world.settings().duration_s, world.dt_s());
     if (window.cycles > 0 && !window.contains(world.time_s())) return;
-    const RobotInfo& robot = world.robot();
+    const RobotInfo& robot = robot_info(world);
     for (size_t i = 0; i < robot.segments.size(); ++i) {
       const BodyHandle b = robot.segments[i];
       const WallClearance w = wall_clearance(*walls_, world.body_desc(b).shape, world.body_pose(b));

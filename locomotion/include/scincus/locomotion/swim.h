@@ -5,6 +5,7 @@
 
 #include "scincus/body.h"
 #include "scincus/math.h"
+#include "scincus/locomotion/robot.h"
 #include "scincus/world.h"
 
 namespace scincus {
@@ -78,10 +79,11 @@ struct MeanAndError {
 };
 MeanAndError mean_and_standard_error(const std::vector<double>& values);
 
-/// The walls of a rectangular container (the DEM bed's, world service
-/// "dem.walls"): floor at lo_m[2], side walls at lo_m/hi_m in x and y. A wall
+/// The walls of a rectangular container (the DEM bed's, a World service:
+/// World::find_service<ContainerWalls>()): floor at lo_m[2], side walls at lo_m/hi_m in x and y. A wall
 /// that is off does not count. The open top never counts.
 struct ContainerWalls {
+  static constexpr const char* kServiceName = "scincus.locomotion.ContainerWalls/1";
   double lo_m[3] = {0, 0, 0};
   double hi_m[3] = {0, 0, 0};
   bool floor = true;

@@ -45,8 +45,12 @@ TEST(RftRodDrag, RecoversTheMediumsOwnLaw) {
     EXPECT_NEAR(json_number(s, "drag_along_N"),
                 l * (law.f_par(psi_rad) * std::cos(psi_rad) + law.f_perp(psi_rad) * std::sin(psi_rad)), 1e-6);
     EXPECT_EQ(json_number(s, "rod_velocity_error_m_s"), 0.0);
-    if (psi == 0.0) EXPECT_NEAR(json_number(s, "drag_perp_N_m"), 0.0, 1e-9);  // along the axis: parallel only
-    if (psi == 90.0) EXPECT_NEAR(json_number(s, "drag_par_N_m"), 0.0, 1e-9);  // broadside: perpendicular only
+    if (psi == 0.0) {
+      EXPECT_NEAR(json_number(s, "drag_perp_N_m"), 0.0, 1e-9);  // along the axis: parallel only
+    }
+    if (psi == 90.0) {
+      EXPECT_NEAR(json_number(s, "drag_par_N_m"), 0.0, 1e-9);  // broadside: perpendicular only
+    }
   }
 }
 

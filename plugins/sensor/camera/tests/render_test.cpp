@@ -315,7 +315,7 @@ TEST(Render, VideoHasTheFramesAndSizeAskedFor) {
 }
 
 // The live path: the camera reads the DEM bed through the world service
-// "dem.bed". Skipped when the dem plugin is not part of the build.
+// dem::BedView. Skipped when the dem plugin is not part of the build.
 TEST(Render, CameraDrawsTheLiveBedAndCutsItAway) {
   CommandResult plugins = run_scincus("plugins");
   if (plugins.output.find("contact/dem ") == std::string::npos) GTEST_SKIP() << "the dem plugin is not built";

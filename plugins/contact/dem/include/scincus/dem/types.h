@@ -83,9 +83,10 @@ struct BodyLoad {
   double end_force[3] = {0, 0, 0};
 };
 
-/// World service "dem.body_loads" (a BodyLoadsView*): the bed's loads on
-/// the World bodies in the last step, (*loads)[k] on body (*handles)[k].
+/// A World service (World::find_service<dem::BodyLoadsView>()): the bed's
+/// loads on the World bodies in the last step, (*loads)[k] on body (*handles)[k].
 struct BodyLoadsView {
+  static constexpr const char* kServiceName = "scincus.dem.BodyLoadsView/1";
   const std::vector<BodyLoad>* loads = nullptr;
   const std::vector<BodyHandle>* handles = nullptr;
   const BodyLoad* find(BodyHandle h) const {
@@ -121,11 +122,12 @@ struct EngineStats {
   std::size_t bytes = 0;        // heap held by the engine's arrays
 };
 
-/// The bed as other plugins see it: world service "dem.bed" (a BedView*).
+/// The bed as other plugins see it: World::find_service<dem::BedView>().
 /// Arrays are SoA, `count` entries each, in the engine's current memory order
 /// (which changes when the neighbour list is rebuilt): read the pointers each
 /// time you use them and identify particles by `id`. Valid between steps.
 struct BedView {
+  static constexpr const char* kServiceName = "scincus.dem.BedView/1";
   int count = 0;
   const double* x = nullptr;
   const double* y = nullptr;
