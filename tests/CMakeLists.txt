@@ -16,6 +16,7 @@ list(SORT TEST_SOURCES)
 # real scenes): labelled `slow`; every other test is labelled `fast`, the
 # selection the sanitizer build runs in CI (`ctest -L fast`).
 set(SLOW_TEST_EXECUTABLES slurm_sweep_test out_of_tree_plugin_test floor_run_test dem_engine_test
+    dem_interrupt_test
     dem_scene_test dem_checkpoint_test impact_scene_test substep_convergence_test swim_test
     rft_scenes_test lua_scripts_test render_test)
 foreach(src ${TEST_SOURCES})

@@ -157,6 +157,16 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
       slot->plugin->setup(world);
     } catch (const InputError&) {
       throw;
+    } catch (const RunInterrupted& e) {
+      // Stopped before the first step: nothing to checkpoint, but the run
+      // directory says what happened.
+      summary.set_writer(nullptr);
+      const std::string failure = slot->label + ": " + e.what();
+      summary.set("status", "interrupted");
+      summary.set("error", failure);
+      summary.set("wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+      write_summary();
+      throw SimulationError(failure);
     } catch (const std::exception& e) {
       throw InputError(slot->label + " could not set up: " + e.what());
     }

@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "scincus/error.h"
+#include "scincus/scene.h"
 
 #ifndef BT_USE_DOUBLE_PRECISION
 #error "Scincus needs Bullet's double-precision build (pkg-config bullet-float64)"
@@ -408,9 +409,10 @@ void* World::find_service_named(const char* type_name) const {
 
 void World::log(LogLevel level, const std::string& source, const std::string& text) const {
   if (level == LogLevel::Info && impl_->quiet) return;
-  std::fprintf(stderr, "%s%s: %s\n", source.c_str(), level == LogLevel::Warning ? " (warning)" : "", text.c_str());
+  std::fprintf(stderr, "%s: %s%s\n", source.c_str(), level == LogLevel::Warning ? "warning: " : "", text.c_str());
 }
 bool World::quiet() const { return impl_->quiet; }
+bool World::stop_requested() const { return stop_requests() > 0; }
 void World::set_quiet(bool quiet) { impl_->quiet = quiet; }
 
 std::string World::output_path(const std::string& relative_path) const {

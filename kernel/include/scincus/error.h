@@ -36,4 +36,12 @@ class SCINCUS_API SimulationError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A stop was asked (SIGINT/SIGTERM, World::stop_requested) while a plugin
+/// was busy outside the step loop, e.g. preparing a bed in setup: the plugin
+/// throws this, and the run ends at once with status "interrupted" (exit 3).
+class SCINCUS_API RunInterrupted : public SimulationError {
+ public:
+  using SimulationError::SimulationError;
+};
+
 }  // namespace scincus

@@ -111,12 +111,16 @@ class SCINCUS_API World {
   template <class T>
   T* find_service() const { return static_cast<T*>(find_service_named(T::kServiceName)); }
 
-  /// A line for the user on stderr, prefixed with the plugin's name;
-  /// LogLevel::Info is silent under --quiet, warnings never are.
+  /// A line for the user on stderr, "SOURCE: TEXT" (warnings "SOURCE:
+  /// warning: TEXT"); LogLevel::Info is silent under --quiet, warnings never are.
   enum class LogLevel { Info, Warning };
   void log(LogLevel level, const std::string& source, const std::string& text) const;
   bool quiet() const;
   void set_quiet(bool quiet);
+  /// True once a stop was asked (a signal): a plugin that works for long
+  /// outside the step loop (a bed preparation in setup) polls it about every
+  /// tenth of a second and throws RunInterrupted.
+  bool stop_requested() const;
 
   // Outputs.
   const std::string& scene_name() const;

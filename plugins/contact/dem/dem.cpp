@@ -31,11 +31,6 @@ using dem::PrepReport;
 
 namespace {
 
-void make_dirs(const std::string& path) {
-  for (std::size_t i = 1; i <= path.size(); ++i)
-    if (i == path.size() || path[i] == '/') ::mkdir(path.substr(0, i).c_str(), 0755);
-}
-
 BodyState body_state(const World& world, BodyHandle h) {
   const BodyDesc& d = world.body_desc(h);
   BodyState b;
@@ -312,17 +307,28 @@ class Dem : public ContactPlugin {
     std::string why;
     if (cache && dem::load_bed(cache_path_, key, parts, rep_, &why)) {
       engine_->set_particles(parts);
-      std::fprintf(stderr, "dem: bed loaded from cache %s (%d particles)\n", cache_path_.c_str(), rep_.particles);
+      world.log(World::LogLevel::Info, instance_name,
+                "bed loaded from cache " + cache_path_ + " (" + std::to_string(rep_.particles) + " particles)");
       return;
     }
     if (cache && why != "no cache file")
-      std::fprintf(stderr, "dem: cache file %s not used (%s): preparing the bed again\n", cache_path_.c_str(),
-                   why.c_str());
-    rep_ = dem::prepare_bed(*engine_, s, [](const std::string& l) { std::fprintf(stderr, "%s\n", l.c_str()); });
+      world.log(World::LogLevel::Warning, instance_name,
+                "cache file " + cache_path_ + " not used (" + why + "): preparing the bed again");
+    try {
+      rep_ = dem::prepare_bed(
+          *engine_, s, [&](const std::string& line) { world.log(World::LogLevel::Info, instance_name, line); },
+          [&] { return world.stop_requested(); });
+    } catch (const dem::BedPreparationStopped& e) {
+      throw RunInterrupted(std::string(e.what()) + "; nothing was cached, the next run prepares it again");
+    }
     if (cache) {
-      make_dirs(dir);
+      try {
+        make_directories(dir);
+      } catch (const InputError&) {
+        // an unwritable cache folder costs the next run a pour, not this run
+      }
       if (!dem::save_bed(cache_path_, key, engine_->particles(), rep_))
-        std::fprintf(stderr, "dem: warning: could not write the bed cache %s\n", cache_path_.c_str());
+        world.log(World::LogLevel::Warning, instance_name, "could not write the bed cache " + cache_path_);
     }
   }
 
@@ -496,7 +502,7 @@ class Dem : public ContactPlugin {
       warn(what, "the robot", gap);
     }
     for (const std::string& w : warnings) {
-      std::fprintf(stderr, "dem: warning: %s\n", w.c_str());
+      world.log(World::LogLevel::Warning, instance_name, w);
       world.summary().add_warning(w);
     }
   }
@@ -592,12 +598,10 @@ class Dem : public ContactPlugin {
   void write_snapshot(World& world, bool final_one = false) {
     next_snapshot_ = (std::floor(world.time_s() / snapshot_every_ + 1e-9) + 1) * snapshot_every_;
     if (world.output_dir().empty()) return;
-    const std::string dir = world.output_dir() + "/vtk";
-    make_dirs(dir);
     char name[64];
-    if (final_one) std::snprintf(name, sizeof name, "/%s_final.vtp", instance_name.c_str());
-    else std::snprintf(name, sizeof name, "/%s_%06d.vtp", instance_name.c_str(), snapshot_index_++);
-    write_vtp(dir + name, world.time_s());
+    if (final_one) std::snprintf(name, sizeof name, "vtk/%s_final.vtp", instance_name.c_str());
+    else std::snprintf(name, sizeof name, "vtk/%s_%06d.vtp", instance_name.c_str(), snapshot_index_++);
+    write_vtp(world.output_path(name), world.time_s());
   }
 
   void write_vtp(const std::string& path, double t) const {

@@ -13,13 +13,6 @@
 
 namespace scincus::sensors {
 
-namespace {
-void make_dirs(const std::string& path) {
-  for (std::size_t i = 1; i <= path.size(); ++i)
-    if (i == path.size() || path[i] == '/') ::mkdir(path.substr(0, i).c_str(), 0755);
-}
-}  // namespace
-
 class Camera : public SensorPlugin {
  public:
   explicit Camera(const ParamSet& p) : p_(p) {
@@ -31,7 +24,7 @@ class Camera : public SensorPlugin {
     if (world.output_dir().empty()) return;  // nothing to write: render nothing
     const std::string folder = out_.folder.empty() ? instance_name : out_.folder;
     dir_ = world.output_dir() + "/" + folder;
-    if (out_.png) make_dirs(dir_);
+    if (out_.png) make_directories(dir_);
     header_ = snapshots::capture_header(world);
     try {
       renderer_ = std::make_unique<render::Renderer>(out_.width, out_.height);

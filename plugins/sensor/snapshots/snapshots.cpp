@@ -17,9 +17,7 @@ class Snapshots : public SensorPlugin {
 
   void setup(World& world) override {
     if (world.output_dir().empty()) return;
-    const std::string dir = world.output_dir() + "/snapshots";
-    ::mkdir(dir.c_str(), 0755);
-    path_ = dir + "/" + instance_name + ".scsnap";
+    path_ = world.output_path("snapshots/" + instance_name + ".scsnap");
     std::vector<snapshots::Plane> planes;
     if (p_.has("floor_z_m")) {
       snapshots::Plane pl;

@@ -5,7 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 #include <cstdlib>
 #include <cstring>
 #include <functional>
@@ -190,10 +192,32 @@ inline double bulk_packing_fraction(const ParticleArrays& p, const BedSpec& s) {
   return packing_fraction(p, lo, hi);
 }
 
+/// Thrown by prepare_bed when its `stop` callback asks it to stop.
+struct BedPreparationStopped : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// Pours, settles, levels and relaxes a bed in `engine` (whose container,
-/// law and threads are already set). `log` gets progress lines (may be empty).
+/// law and threads are already set). `log` gets progress lines (may be
+/// empty); `stop` (may be empty) is polled every kStopPollSteps steps, and
+/// when it returns true the preparation throws BedPreparationStopped.
 inline PrepReport prepare_bed(EngineBase& engine, const BedSpec& s,
-                              const std::function<void(const std::string&)>& log = {}) {
+                              const std::function<void(const std::string&)>& log = {},
+                              const std::function<bool()>& stop = {}) {
+  // A step of a full-size bed takes ~20 ms on 2 cores: this keeps a stop
+  // within half a second. With no bodies in the bed, running in pieces
+  // gives exactly the steps of one long run.
+  constexpr int kStopPollSteps = 25;
+  auto run_polled = [&](int steps, double t_s) {
+    for (int done = 0; done < steps; done += kStopPollSteps) {
+      if (stop && stop()) {
+        char why[160];
+        std::snprintf(why, sizeof why, "stopped while preparing the bed (%.3f s of the pour simulated)", t_s);
+        throw BedPreparationStopped(why);
+      }
+      engine.run(std::min(kStopPollSteps, steps - done));
+    }
+  };
   const auto t0 = std::chrono::steady_clock::now();
   PrepReport rep;
   ParticleArrays p = pour(s);
@@ -211,13 +235,13 @@ inline PrepReport prepare_bed(EngineBase& engine, const BedSpec& s,
   double t = 0;
   char line[256];
   while (true) {
-    engine.run(chunk);
+    run_polled(chunk, t);
     t += chunk * s.prep_dt;
     rep.steps += chunk;
     const EngineStats st = engine.stats();
     rep.ke_ratio = (st.kinetic_J / std::max(1, engine.count())) / (st.mean_mass * s.gravity * d);
     if (log && std::fmod(t + 1e-9, 0.1) < chunk_s) {
-      std::snprintf(line, sizeof line, "dem: settling t=%.2f s  KE/(N m g d)=%.3g  (%d particles)", t,
+      std::snprintf(line, sizeof line, "settling t=%.2f s  KE/(N m g d)=%.3g  (%d particles)", t,
                     rep.ke_ratio, engine.count());
       log(line);
     }
@@ -237,7 +261,7 @@ inline PrepReport prepare_bed(EngineBase& engine, const BedSpec& s,
                 all.wy[i], all.wz[i]);
   engine.set_particles(kept);
   const int relax = static_cast<int>(std::lround(s.relax_s / s.prep_dt));
-  if (relax > 0) engine.run(relax);
+  if (relax > 0) run_polled(relax, t);
   rep.steps += relax;
   const ParticleArrays fin = engine.particles();
   rep.particles = static_cast<int>(fin.size());
@@ -246,7 +270,7 @@ inline PrepReport prepare_bed(EngineBase& engine, const BedSpec& s,
   rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (log) {
     std::snprintf(line, sizeof line,
-                  "dem: bed prepared: %d particles (%d poured), packing fraction %.4f, settled %.2f s simulated, %.1f s wall%s",
+                  "bed prepared: %d particles (%d poured), packing fraction %.4f, settled %.2f s simulated, %.1f s wall%s",
                   rep.particles, rep.poured, rep.packing_fraction, rep.settle_time_s, rep.wall_s,
                   rep.converged ? "" : " (settling criterion not reached by settle_max_s)");
     log(line);
