@@ -2,6 +2,9 @@
 // reduced further for CI (20 x 20 PD, 12 PD deep: about 5,800 beads).
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "test_util.h"
 
 namespace {
@@ -23,6 +26,35 @@ TEST(ImpactScene, RunsAtOnePointFourMetresPerSecondAndReportsPeakAndDepth) {
   EXPECT_LT(depth, 0.0635) << summary;
   EXPECT_GT(scincus::test::json_number(summary, "particles"), 3000);
   EXPECT_EQ(scincus::test::csv_header(dir + "/series/accelerometer.csv").rfind("t_s,", 0), 0u);
+
+  // Momentum: the bed's vertical impulse per unit mass, integrated from the
+  // recorded specific force, is the sphere's change of velocity plus what
+  // gravity took: int a_z g dt = (vz1 - vz0) + g (t1 - t0).
+  std::vector<std::string> names;
+  const auto cols = scincus::test::read_csv_columns(dir + "/series/accelerometer.csv", &names);
+  auto column = [&](const std::string& name) -> const std::vector<double>& {
+    for (size_t k = 0; k < names.size(); ++k)
+      if (names[k] == name) return cols[k];
+    ADD_FAILURE() << "no column " << name;
+    return cols[0];
+  };
+  const auto &t = column("t_s"), &z = column("z_m"), &vz = column("vz_m_s"), &az = column("az_g");
+  ASSERT_GT(t.size(), 100u);
+  const double g = 9.81;
+  double impulse = 0;
+  for (size_t i = 1; i < t.size(); ++i) impulse += 0.5 * (az[i] + az[i - 1]) * g * (t[i] - t[i - 1]);
+  const double dv = vz.back() - vz.front(), dt = t.back() - t.front();
+  EXPECT_NEAR(impulse, dv + g * dt, 0.02 * (dv + g * dt));
+  // Energy: the bed took W = 1/2 (v0^2 - v1^2) + g dz per unit mass over the
+  // sphere's descent dz, with a force never above the peak: peak g dz >= W.
+  const double dz = z.front() - z.back();
+  ASSERT_GT(dz, 0.0);
+  const double work_per_kg = 0.5 * (vz.front() * vz.front() - vz.back() * vz.back()) + g * dz;
+  EXPECT_GE(peak * g * dz, work_per_kg) << "peak " << peak << " g cannot have stopped the sphere as it did";
+  // The sphere slowed down (the bed took more than gravity gave) and went in
+  // by the distance it travelled.
+  EXPECT_GT(dv, 0.0);
+  EXPECT_NEAR(depth - column("depth_m").front(), dz, 1e-9);
 }
 
 }  // namespace
