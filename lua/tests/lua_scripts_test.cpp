@@ -2,10 +2,16 @@
 // (passed with --scenes) and writes its CSV and PNG files. The granular
 // scenes are stood in for by a rigid-floor scene declaring their parameters,
 // so the scripts' logic (sweeps, fits, tables, plots) is exercised in seconds;
-// the impact script runs on a tiny bed.
+// the impact script runs on a tiny bed. Each parameter a script sweeps acts
+// in the stand-in (density scales the robot's mass, depth_m its start
+// height, mu_pp the floor's anisotropy), so a sweep whose value did not reach
+// the scene shows as identical rows.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <vector>
 
 #include "lua_test_util.h"
 
@@ -33,7 +39,8 @@ robot:
   type: segmented
   segments: ${segments}
   motion: free_heave
-  center_m: [0, 0, 0.027]
+  mass_kg: ${0.83 * density_kg_m3 / 1060}
+  center_m: [0, 0, "${0.027 + depth_m}"]
 gait:
   type: traveling_wave
   frequency_hz: ${frequency_hz}
@@ -41,6 +48,7 @@ gait:
 contacts:
   rigid_floor:
     friction: ${mu_bp}
+    forward_to_lateral: ${1 - mu_pp}
 sensors:
   com_tracker: {rate_hz: 50}
   joint_torque: {rate_hz: 50}
@@ -52,6 +60,16 @@ bool is_png(const std::string& path) {
   char b[8] = {};
   f.read(b, 8);
   return f && std::string(b + 1, 3) == "PNG" && static_cast<unsigned char>(b[0]) == 0x89;
+}
+
+// A named column of a CSV file (numbers only; rows as written).
+std::vector<double> csv_column(const std::string& path, const std::string& name) {
+  std::vector<std::string> names;
+  const auto cols = scincus::test::read_csv_columns(path, &names);
+  for (size_t k = 0; k < names.size(); ++k)
+    if (names[k] == name) return cols[k];
+  ADD_FAILURE() << path << " has no column " << name;
+  return {};
 }
 
 size_t csv_rows(const std::string& path) {
@@ -81,15 +99,37 @@ TEST_F(LuaScripts, SpeedVsFrequency) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("eta (slope of v_x/lambda against f) = "), std::string::npos) << r.output;
   expect_outputs("speed_vs_frequency", {"speed_vs_frequency.png", "eta_fit.png"}, "speed_vs_frequency.csv", 6);
-  // The fit in the JSON is the slope of v/lambda against f over the rows.
-  EXPECT_NE(read_text(dir + "/out/speed_vs_frequency/speed_vs_frequency.json").find("\"slope_se\""),
-            std::string::npos);
+  // The fit in the JSON is the least-squares slope of v/lambda against f
+  // over the first medium's rows, recomputed here from the CSV.
+  const std::string csv = dir + "/out/speed_vs_frequency/speed_vs_frequency.csv";
+  const auto f = csv_column(csv, "frequency_hz"), v = csv_column(csv, "forward_speed_m_s"),
+             lambda = csv_column(csv, "wavelength_m");
+  ASSERT_EQ(f.size(), 6u);
+  double sf = 0, sy = 0, sff = 0, sfy = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double y = v[i] / lambda[i];
+    sf += f[i], sy += y, sff += f[i] * f[i], sfy += f[i] * y;
+  }
+  const double slope = (3 * sfy - sf * sy) / (3 * sff - sf * sf);
+  const std::string json = read_text(dir + "/out/speed_vs_frequency/speed_vs_frequency.json");
+  EXPECT_NEAR(scincus::test::json_number(json, "slope"), slope, 1e-9 * std::max(1.0, std::fabs(slope))) << json;
+  EXPECT_NE(json.find("\"slope_se\""), std::string::npos);
 }
 
 TEST_F(LuaScripts, DensitySweep) {
   CommandResult r = run("density_sweep", "--scenes standin.yaml --values 1060,2500 --freqs 1,2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_outputs("density_sweep", {"density_sweep.png"}, "density_sweep.csv", 4);
+  // On a Coulomb floor with prescribed joint angles the speed does not
+  // depend on the mass, and every force (so the joint torque) scales with it:
+  // the stand-in's mass follows the density.
+  const std::string csv = dir + "/out/density_sweep/density_sweep.csv";
+  const auto v = csv_column(csv, "forward_speed_m_s"), torque = csv_column(csv, "max_joint_torque_N_m");
+  ASSERT_EQ(v.size(), 4u);
+  for (int i = 0; i < 2; ++i) {  // rows: (1060, f1), (1060, f2), (2500, f1), (2500, f2)
+    EXPECT_NEAR(v[i + 2], v[i], 1e-9);
+    EXPECT_NEAR(torque[i + 2] / torque[i], 2500.0 / 1060.0, 0.01 * 2500.0 / 1060.0);
+  }
 }
 
 TEST_F(LuaScripts, FrictionSweep) {
@@ -98,6 +138,11 @@ TEST_F(LuaScripts, FrictionSweep) {
   expect_outputs("friction_sweep", {"friction_sweep.png"}, "friction_sweep.csv", 4);
   // mu_bp is the stand-in's floor friction: its two runs differ, the held mu_pp is the scene's.
   EXPECT_NE(r.output.find(" mu_bp   0.08    0.2 "), std::string::npos) << r.output;
+  // Each swept value reached the scene: the two runs of each pair differ.
+  const auto v = csv_column(dir + "/out/friction_sweep/friction_sweep.csv", "forward_speed_m_s");
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_GT(std::fabs(v[1] - v[0]), 1e-3) << "mu_pp did not change the run";
+  EXPECT_GT(std::fabs(v[3] - v[2]), 1e-3) << "mu_bp did not change the run";
 }
 
 TEST_F(LuaScripts, SegmentsSweep) {
@@ -124,6 +169,11 @@ TEST_F(LuaScripts, SurfaceVsBuried) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_outputs("surface_vs_buried", {"surface_vs_buried.png", "surface_vs_buried_eta.png"},
                  "surface_vs_buried.csv", 4);
+  // The two depths are two different runs (the stand-in starts higher by depth_m).
+  const auto v = csv_column(dir + "/out/surface_vs_buried/surface_vs_buried.csv", "forward_speed_m_s");
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_GT(std::fabs(v[1] - v[0]), 1e-3);
+  EXPECT_GT(std::fabs(v[3] - v[2]), 1e-3);
 }
 
 TEST_F(LuaScripts, RigidFloor) {
