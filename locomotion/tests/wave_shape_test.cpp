@@ -55,6 +55,62 @@ TEST_P(Calibration, PrescribedShapeHitsTargetWithinOnePercent) {
 
 INSTANTIATE_TEST_SUITE_P(Segments, Calibration, ::testing::Values(5, 7, 15, 48));
 
+// The definition of A/lambda (docs/model.md §4) written out again here, with
+// nothing from the library: joint angles beta0 sin(2 pi i / N - phase), the
+// chain drawn segment by segment, the axis from its first point to its last,
+// lambda its extent, A the amplitude of the least-squares sine of that
+// wavelength plus offset and tilt (normal equations), averaged over phases.
+double independent_A_over_lambda(double beta0, int n) {
+  constexpr int kPhases = 24, kSamples = 16;
+  double sum = 0;
+  for (int k = 0; k < kPhases; ++k) {
+    const double phase = 2 * M_PI * k / kPhases;
+    std::vector<double> px{0.0}, py{0.0};
+    double heading = 0, x = 0, y = 0;
+    for (int seg = 0; seg < n; ++seg) {
+      if (seg > 0) heading += beta0 * std::sin(2 * M_PI * seg / n - phase);
+      for (int j = 1; j <= kSamples; ++j) {
+        px.push_back(x - std::cos(heading) * j / (kSamples * double(n)));
+        py.push_back(y - std::sin(heading) * j / (kSamples * double(n)));
+      }
+      x = px.back(), y = py.back();
+    }
+    const double ex = px.back() - px.front(), ey = py.back() - py.front(), lambda = std::hypot(ex, ey);
+    double m[4][5] = {};
+    for (size_t i = 0; i < px.size(); ++i) {
+      const double u = ((px[i] - px[0]) * ex + (py[i] - py[0]) * ey) / lambda;
+      const double v = (-(px[i] - px[0]) * ey + (py[i] - py[0]) * ex) / lambda;
+      const double row[4] = {std::sin(2 * M_PI * u / lambda), std::cos(2 * M_PI * u / lambda), 1.0, u};
+      for (int r = 0; r < 4; ++r) {
+        for (int c = 0; c < 4; ++c) m[r][c] += row[r] * row[c];
+        m[r][4] += row[r] * v;
+      }
+    }
+    for (int c = 0; c < 4; ++c) {  // Gauss-Jordan with partial pivoting
+      int piv = c;
+      for (int r = c + 1; r < 4; ++r)
+        if (std::fabs(m[r][c]) > std::fabs(m[piv][c])) piv = r;
+      for (int j = 0; j < 5; ++j) std::swap(m[c][j], m[piv][j]);
+      for (int r = 0; r < 4; ++r) {
+        if (r == c) continue;
+        const double f = m[r][c] / m[c][c];
+        for (int j = 0; j < 5; ++j) m[r][j] -= f * m[c][j];
+      }
+    }
+    sum += std::hypot(m[0][4] / m[0][0], m[1][4] / m[1][1]) / lambda;
+  }
+  return sum / kPhases;
+}
+
+TEST(Calibration, CalibratedAmplitudeGivesTheTargetByAnIndependentMeasure) {
+  for (int n : {5, 7, 15, 48}) {
+    for (double target : {0.1, 0.2, 0.3}) {
+      const double beta0 = calibrate_amplitude_rad(target, n, 1.0);
+      EXPECT_NEAR(independent_A_over_lambda(beta0, n), target, 0.01 * target) << "N = " << n;
+    }
+  }
+}
+
 TEST(Calibration, UnreachableTargetIsRefused) {
   EXPECT_THROW(calibrate_amplitude_rad(5.0, 7, 1.0), std::domain_error);
 }
