@@ -79,8 +79,10 @@ TEST(Swim, SurfaceStartStaysOnTopWithinItsHeight) {
   for (double z : cols[3]) lowest = std::min(lowest, z);
   // The body (0.054 m tall) may sink into the bed, but not below it.
   EXPECT_GT(lowest, surface - 0.5 * 0.054) << "lowest centre " << lowest << " surface " << surface;
-  EXPECT_TRUE(std::isfinite(json_number(r.summary, "mean_lift_N")));
-  EXPECT_GT(json_number(r.summary, "mean_lift_N"), 0.0);  // the bed carries the body
+  // Over whole cycles the body neither rises nor sinks on average: the bed
+  // carries its weight (0.83 kg, the scene's robot).
+  const double weight_N = 0.83 * 9.81;
+  EXPECT_NEAR(json_number(r.summary, "mean_lift_N"), weight_N, 0.1 * weight_N) << r.summary;
 }
 
 TEST(Swim, BuriedRobotThroughTheContainerWallIsAClearError) {
