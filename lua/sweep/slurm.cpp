@@ -399,7 +399,8 @@ std::string prepare_script(const Layout& lay, const SlurmOptions& o, const std::
   s += "  out=\"$sweep/slurm/prepare/$run\"\n";
   s += "  mapfile -t args < \"$sweep/$run/run.args\"\n";
   s += "  echo \"preparing for $run\"\n";
-  s += "  \"$scincus\" run \"${args[@]}\" --out \"$out\" --quiet --threads " + std::to_string(o.threads) +
+  // Not --quiet: the job's log is where the bed preparation's progress shows.
+  s += "  \"$scincus\" run \"${args[@]}\" --out \"$out\" --threads " + std::to_string(o.threads) +
        " --stop-at 1e-9\n";
   s += "  code=$?\n";
   s += "  rm -f \"$out/checkpoint.bin\"\n";
