@@ -109,6 +109,27 @@ inline double json_number(const std::string& json, const std::string& key) {
   return std::atof(json.c_str() + pos + key.size() + 3);
 }
 
+/// The numbers of a JSON array value (summary.json's lists).
+inline std::vector<double> json_array(const std::string& json, const std::string& key) {
+  std::vector<double> out;
+  auto pos = json.find("\"" + key + "\":");
+  if (pos == std::string::npos) return out;
+  pos = json.find('[', pos);
+  const auto end = json.find(']', pos);
+  const char* p = json.c_str() + pos + 1;
+  while (p < json.c_str() + end) {
+    char* next = nullptr;
+    const double v = std::strtod(p, &next);
+    if (next == p) {
+      ++p;
+      continue;
+    }
+    out.push_back(v);
+    p = next;
+  }
+  return out;
+}
+
 /// summary.json without the lines that measure the machine rather than the
 /// run (wall-clock times, throughput, memory held) or say where the bed came from (a
 /// second run loads it from the cache): what two equal runs must share.

@@ -11,28 +11,7 @@
 
 #include "test_util.h"
 
-namespace {
-
 using namespace scincus::test;
-
-std::vector<double> json_array(const std::string& json, const std::string& key) {
-  std::vector<double> out;
-  auto pos = json.find("\"" + key + "\":");
-  if (pos == std::string::npos) return out;
-  pos = json.find('[', pos);
-  const auto end = json.find(']', pos);
-  const char* p = json.c_str() + pos + 1;
-  while (p < json.c_str() + end) {
-    char* next = nullptr;
-    const double v = std::strtod(p, &next);
-    if (next == p) { ++p; continue; }
-    out.push_back(v);
-    p = next;
-  }
-  return out;
-}
-
-}  // namespace
 
 TEST(SegmentForces, SummaryIsTheWindowAverageOfItsSeries) {
   const std::string dir = make_temp_dir("segforces");

@@ -109,4 +109,35 @@ TEST(Swim, ResumedSwimEqualsUninterruptedBitForBit) {
             scincus::test::summary_without_machine_figures(read_text(split.dir + "/summary.json")));
 }
 
+TEST(Swim, TwoThreadsAgreeWithOneToRoundOffThenStatistically) {
+  // The same bed (the thread count is not part of the bed's key) swum on 1
+  // and on 2 threads (particles_per_thread 500: the mini bed really splits).
+  // The sums over threads run in another order, so the two runs agree to
+  // round-off at first; the bed's contacts then amplify that difference
+  // (measured: 0 up to 0.19 s, 1e-10 m at 0.29 s, 2e-5 m at 0.39 s,
+  // 1.7e-3 m at 0.55 s) and after it the runs agree only statistically
+  // (measured: net displacement 1.6% apart, torque fundamentals 1.3%).
+  const std::string extra = kBuriedAt + " --set cycles=1 --set contacts.dem.particles_per_thread=500";
+  SwimRun one = swim("scenes/subsurface_swim_reduced.yaml", extra + " --threads 1");
+  SwimRun two = swim("scenes/subsurface_swim_reduced.yaml", extra + " --threads 2");
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  ASSERT_EQ(two.exit_code, 0) << two.output;
+  EXPECT_EQ(json_number(one.summary, "dem_threads"), 1);
+  EXPECT_EQ(json_number(two.summary, "dem_threads"), 2);
+  const auto a = scincus::test::read_csv_columns(one.dir + "/series/com_tracker.csv");
+  const auto b = scincus::test::read_csv_columns(two.dir + "/series/com_tracker.csv");
+  ASSERT_EQ(a[0].size(), b[0].size());
+  for (size_t i = 0; i < a[0].size() && a[0][i] <= 0.2; ++i) {
+    EXPECT_NEAR(a[1][i], b[1][i], 1e-9) << "x at t = " << a[0][i];
+    EXPECT_NEAR(a[2][i], b[2][i], 1e-9) << "y at t = " << a[0][i];
+  }
+  const double d1 = json_number(one.summary, "net_displacement_body_lengths");
+  const double d2 = json_number(two.summary, "net_displacement_body_lengths");
+  EXPECT_NEAR(d2, d1, 0.05 * d1);
+  const auto t1 = scincus::test::json_array(one.summary, "joint_torque_amplitude_N_m");
+  const auto t2 = scincus::test::json_array(two.summary, "joint_torque_amplitude_N_m");
+  ASSERT_EQ(t1.size(), t2.size());
+  for (size_t j = 0; j < t1.size(); ++j) EXPECT_NEAR(t2[j], t1[j], 0.05 * t1[j]) << "joint " << j + 1;
+}
+
 }  // namespace
