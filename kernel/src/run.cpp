@@ -237,7 +237,6 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
     }
   }
 
-
   const long long steps = static_cast<long long>(std::llround(settings.duration_s / settings.dt_s));
   bool show_progress = options.progress && !options.quiet && isatty(STDERR_FILENO);
   Progress progress(show_progress, settings.duration_s);
