@@ -363,8 +363,15 @@ local s = scincus.load("lua_sine.yaml")
 local rs = scincus.sweep(s, {{frequency_hz = 0.5}, {frequency_hz = 2}}, {jobs = 4, quiet = true})
 assert(#rs == 2 and rs[1].status == "ok" and rs[2].status == "ok")
 print("CALLS", calls)
--- the swim summary sees the Lua gait's frequency
-print("FREQ", rs[2].summary.sim_time_s)
+-- each run got its own set's frequency: the prescribed angle of joint 1 at
+-- the last sampled time is the Lua function's at that frequency
+for i, f in ipairs({0.5, 2}) do
+  local jt = rs[i].series.joint_torque
+  local t, got = jt.t_s[#jt.t_s], jt.target_rad_1[#jt.t_s]
+  local want = 0.3 * math.sin(2 * math.pi * (1 / 3 - f * t))
+  print("FREQ", f, got, want)
+  assert(math.abs(got - want) < 1e-9, "run " .. i .. ": target " .. got .. " is not the gait's at " .. f .. " Hz")
+end
 )LUA");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("CALLS\t800"), std::string::npos) << r.output;  // 2 runs x 200 steps x 2 joints
