@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -100,6 +101,15 @@ inline std::vector<std::vector<double>> read_csv_columns(const std::string& path
   }
   if (names) *names = header;
   return cols;
+}
+
+/// The columns of a CSV file by header name (a missing name throws from at()).
+inline std::map<std::string, std::vector<double>> read_csv_by_name(const std::string& path) {
+  std::vector<std::string> names;
+  auto cols = read_csv_columns(path, &names);
+  std::map<std::string, std::vector<double>> by_name;
+  for (size_t k = 0; k < names.size() && k < cols.size(); ++k) by_name[names[k]] = std::move(cols[k]);
+  return by_name;
 }
 
 /// A number from a flat summary.json ("key": value).

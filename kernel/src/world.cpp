@@ -15,6 +15,7 @@
 #include <deque>
 #include <map>
 #include <stdexcept>
+#include <string_view>
 
 #include "scincus/error.h"
 #include "scincus/scene.h"
@@ -128,7 +129,8 @@ struct World::Impl {
     std::string owner;
     std::shared_ptr<void> held;  // a published copy the World keeps
   };
-  std::map<std::string, Service> services;
+  // std::less<>: looked up by the type name without building a string (sensors ask every sample)
+  std::map<std::string, Service, std::less<>> services;
   Summary summary;
 
   BodyRecord& body(BodyHandle h) {
@@ -403,7 +405,7 @@ void World::offer_service_named(const char* type_name, void* object, const std::
 }
 
 void* World::find_service_named(const char* type_name) const {
-  auto it = impl_->services.find(type_name);
+  auto it = impl_->services.find(std::string_view(type_name));
   return it == impl_->services.end() ? nullptr : it->second.object;
 }
 

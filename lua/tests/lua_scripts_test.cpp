@@ -64,12 +64,7 @@ bool is_png(const std::string& path) {
 
 // A named column of a CSV file (numbers only; rows as written).
 std::vector<double> csv_column(const std::string& path, const std::string& name) {
-  std::vector<std::string> names;
-  const auto cols = scincus::test::read_csv_columns(path, &names);
-  for (size_t k = 0; k < names.size(); ++k)
-    if (names[k] == name) return cols[k];
-  ADD_FAILURE() << path << " has no column " << name;
-  return {};
+  return scincus::test::read_csv_by_name(path).at(name);
 }
 
 size_t csv_rows(const std::string& path) {

@@ -30,15 +30,8 @@ TEST(ImpactScene, RunsAtOnePointFourMetresPerSecondAndReportsPeakAndDepth) {
   // Momentum: the bed's vertical impulse per unit mass, integrated from the
   // recorded specific force, is the sphere's change of velocity plus what
   // gravity took: int a_z g dt = (vz1 - vz0) + g (t1 - t0).
-  std::vector<std::string> names;
-  const auto cols = scincus::test::read_csv_columns(dir + "/series/accelerometer.csv", &names);
-  auto column = [&](const std::string& name) -> const std::vector<double>& {
-    for (size_t k = 0; k < names.size(); ++k)
-      if (names[k] == name) return cols[k];
-    ADD_FAILURE() << "no column " << name;
-    return cols[0];
-  };
-  const auto &t = column("t_s"), &z = column("z_m"), &vz = column("vz_m_s"), &az = column("az_g");
+  const auto cols = scincus::test::read_csv_by_name(dir + "/series/accelerometer.csv");
+  const auto &t = cols.at("t_s"), &z = cols.at("z_m"), &vz = cols.at("vz_m_s"), &az = cols.at("az_g");
   ASSERT_GT(t.size(), 100u);
   const double g = 9.81;
   double impulse = 0;
@@ -54,7 +47,7 @@ TEST(ImpactScene, RunsAtOnePointFourMetresPerSecondAndReportsPeakAndDepth) {
   // The sphere slowed down (the bed took more than gravity gave) and went in
   // by the distance it travelled.
   EXPECT_GT(dv, 0.0);
-  EXPECT_NEAR(depth - column("depth_m").front(), dz, 1e-9);
+  EXPECT_NEAR(depth - cols.at("depth_m").front(), dz, 1e-9);
 }
 
 }  // namespace

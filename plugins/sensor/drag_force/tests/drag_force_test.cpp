@@ -47,17 +47,10 @@ TEST(DragForce, SummaryIsTheMeanOfItsSeriesOverTheWindow) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::string run = dir + "/run";
     const std::string summary = scincus::test::read_text(run + "/summary.json");
-    std::vector<std::string> names;
-    const auto cols = scincus::test::read_csv_columns(run + "/series/drag_force.csv", &names);
-    auto column = [&](const std::string& name) -> const std::vector<double>& {
-      for (size_t k = 0; k < names.size(); ++k)
-        if (names[k] == name) return cols[k];
-      ADD_FAILURE() << "no column " << name;
-      return cols[0];
-    };
+    const auto cols = scincus::test::read_csv_by_name(run + "/series/drag_force.csv");
     for (const auto& [series, key] : std::vector<std::pair<std::string, std::string>>{
              {"drag_along_N", "drag_along_N"}, {"f_par_N_m", "drag_par_N_m"}, {"f_perp_N_m", "drag_perp_N_m"}}) {
-      const Window w = window_of(column("t_s"), column(series), from_s);
+      const Window w = window_of(cols.at("t_s"), cols.at(series), from_s);
       ASSERT_GT(w.n, 10);
       const double got = scincus::test::json_number(summary, key);
       EXPECT_NEAR(got, w.mean, 1e-9 * (1 + std::fabs(w.mean))) << key << " from " << from_s;
