@@ -118,6 +118,10 @@ struct SceneArgs {
 };
 
 int command_run(const SceneArgs& args, const std::vector<std::string>& plugin_path, bool check_only) {
+  // First of all: a signal while the plugins load or the scene resolves
+  // asks the run to stop before its first step instead of killing it.
+  signal(SIGINT, on_signal);
+  signal(SIGTERM, on_signal);
   scincus::Registry& registry = scincus::default_registry(plugin_path);
   // A resumed run reruns the scene exactly as resolved when it started.
   scincus::Scene scene = scincus::Scene::load_file(
@@ -135,8 +139,6 @@ int command_run(const SceneArgs& args, const std::vector<std::string>& plugin_pa
   options.stop_at_s = args.stop_at_s;
   options.threads = args.threads;
   options.quiet = args.quiet;
-  signal(SIGINT, on_signal);
-  signal(SIGTERM, on_signal);
   if (!args.quiet) std::fprintf(stderr, "scincus: running %s -> %s\n", args.scene.c_str(), options.output_dir.c_str());
   scincus::run_scene(resolved, registry, options);
   if (!args.quiet) std::fprintf(stderr, "scincus: done: %s/summary.json\n", options.output_dir.c_str());
