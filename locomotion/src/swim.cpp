@@ -21,6 +21,7 @@ WaveShape measure_wave_shape(const std::vector<Eigen::Vector2d>& points, double 
   // v(u) = a sin(k u) + b cos(k u) + c + d u, least squares.
   Eigen::MatrixXd design(points.size(), 4);
   Eigen::VectorXd v(points.size());
+  double v_min = 0.0, v_max = 0.0;
   for (size_t i = 0; i < points.size(); ++i) {
     Eigen::Vector2d rel = points[i] - points.front();
     double u = rel.dot(axis);
@@ -29,7 +30,10 @@ WaveShape measure_wave_shape(const std::vector<Eigen::Vector2d>& points, double 
     design(i, 2) = 1.0;
     design(i, 3) = u;
     v[i] = rel.dot(normal);
+    v_min = std::min(v_min, v[i]);
+    v_max = std::max(v_max, v[i]);
   }
+  shape.excursion_m = 0.5 * (v_max - v_min);
   Eigen::Vector4d coef = design.colPivHouseholderQr().solve(v);
   shape.amplitude_m = std::hypot(coef[0], coef[1]);
   return shape;

@@ -17,7 +17,8 @@ void wave_angles_rad(double amplitude_rad, double wavelengths, int segments, dou
     angles_rad[i - 1] = amplitude_rad * wavelengths * std::sin(2 * kPi * wavelengths * i / segments - phase_rad);
 }
 
-double prescribed_A_over_lambda(double amplitude_rad, int segments, double wavelengths) {
+double prescribed_A_over_lambda(double amplitude_rad, int segments, double wavelengths,
+                                AmplitudeMeasure measure) {
   // Averaged over phases across one cycle: the chain's shape changes a little
   // as the wave runs along a finite number of joints.
   constexpr int kPhases = 24;
@@ -25,20 +26,20 @@ double prescribed_A_over_lambda(double amplitude_rad, int segments, double wavel
   double sum = 0.0;
   for (int k = 0; k < kPhases; ++k) {
     wave_angles_rad(amplitude_rad, wavelengths, segments, 2 * kPi * k / kPhases, angles);
-    sum += measure_wave_shape(chain_centerline(angles, 1.0 / segments), wavelengths).A_over_lambda();
+    sum += measure_wave_shape(chain_centerline(angles, 1.0 / segments), wavelengths).A_over_lambda(measure);
   }
   return sum / kPhases;
 }
 
-double calibrate_amplitude_rad(double target, int segments, double wavelengths) {
+double calibrate_amplitude_rad(double target, int segments, double wavelengths, AmplitudeMeasure measure) {
   if (!(target > 0)) return 0.0;
   // A/lambda grows with beta0 from 0 until the chain folds; bisect below the fold.
-  double lo = 0.0, hi = 0.05, f_hi = prescribed_A_over_lambda(hi, segments, wavelengths);
+  double lo = 0.0, hi = 0.05, f_hi = prescribed_A_over_lambda(hi, segments, wavelengths, measure);
   double best_hi = hi, best_f = f_hi;
   while (f_hi < target && hi < 3.0) {
     lo = hi;
     hi *= 1.25;
-    f_hi = prescribed_A_over_lambda(hi, segments, wavelengths);
+    f_hi = prescribed_A_over_lambda(hi, segments, wavelengths, measure);
     if (f_hi < best_f) break;  // past the fold: the target is out of reach
     best_hi = hi;
     best_f = f_hi;
@@ -50,7 +51,7 @@ double calibrate_amplitude_rad(double target, int segments, double wavelengths) 
   (void)best_hi;
   for (int it = 0; it < 60; ++it) {
     double mid = 0.5 * (lo + hi);
-    if (prescribed_A_over_lambda(mid, segments, wavelengths) < target) lo = mid;
+    if (prescribed_A_over_lambda(mid, segments, wavelengths, measure) < target) lo = mid;
     else hi = mid;
   }
   return 0.5 * (lo + hi);

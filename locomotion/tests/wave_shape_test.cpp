@@ -4,6 +4,7 @@
 #include <scincus/locomotion/swim.h>
 #include <scincus/locomotion/wave_shape.h>
 
+#include <algorithm>
 #include <cmath>
 
 
@@ -24,6 +25,22 @@ TEST(WaveShape, MeasuresAnAnalyticSine) {
     scincus::WaveShape s = scincus::measure_wave_shape(pts, 1.0);
     EXPECT_NEAR(s.wavelength_m, lambda, 1e-12);
     EXPECT_NEAR(s.amplitude_m, A, 1e-9) << phase;
+  }
+}
+
+TEST(WaveShape, ExcursionOfASineIsItsAmplitudeAndSeesASpikeTheFitDoesNot) {
+  const double A = 0.03, lambda = 0.25;
+  for (double phase : {0.0, 0.7, 2.0}) {
+    std::vector<Eigen::Vector2d> pts;
+    for (int i = 0; i <= 400; ++i) {
+      double x = -lambda * i / 400.0;
+      pts.emplace_back(x, A * std::sin(2 * M_PI * x / lambda + phase) - A * std::sin(phase));
+    }
+    EXPECT_NEAR(scincus::measure_wave_shape(pts, 1.0).excursion_m, A, 1e-4 * A) << phase;
+    pts[200].y() += 4 * A;  // one point far out: the range follows it, the fit barely moves
+    const scincus::WaveShape s = scincus::measure_wave_shape(pts, 1.0);
+    EXPECT_GT(s.excursion_m, 1.4 * A) << phase;
+    EXPECT_NEAR(s.amplitude_m, A, 0.05 * A) << phase;
   }
 }
 
@@ -59,8 +76,9 @@ INSTANTIATE_TEST_SUITE_P(Segments, Calibration, ::testing::Values(5, 7, 15, 48))
 // nothing from the library: joint angles beta0 sin(2 pi i / N - phase), the
 // chain drawn segment by segment, the axis from its first point to its last,
 // lambda its extent, A the amplitude of the least-squares sine of that
-// wavelength plus offset and tilt (normal equations), averaged over phases.
-double independent_A_over_lambda(double beta0, int n) {
+// wavelength plus offset and tilt (normal equations), averaged over phases;
+// or, with `excursion`, A as half the lateral range across that axis.
+double independent_A_over_lambda(double beta0, int n, bool excursion = false) {
   constexpr int kPhases = 24, kSamples = 16;
   double sum = 0;
   for (int k = 0; k < kPhases; ++k) {
@@ -76,6 +94,15 @@ double independent_A_over_lambda(double beta0, int n) {
       x = px.back(), y = py.back();
     }
     const double ex = px.back() - px.front(), ey = py.back() - py.front(), lambda = std::hypot(ex, ey);
+    if (excursion) {
+      double v_min = 0, v_max = 0;
+      for (size_t i = 0; i < px.size(); ++i) {
+        const double v = (-(px[i] - px[0]) * ey + (py[i] - py[0]) * ex) / lambda;
+        v_min = std::min(v_min, v), v_max = std::max(v_max, v);
+      }
+      sum += 0.5 * (v_max - v_min) / lambda;
+      continue;
+    }
     double m[4][5] = {};
     for (size_t i = 0; i < px.size(); ++i) {
       const double u = ((px[i] - px[0]) * ex + (py[i] - py[0]) * ey) / lambda;
@@ -108,6 +135,24 @@ TEST(Calibration, CalibratedAmplitudeGivesTheTargetByAnIndependentMeasure) {
       const double beta0 = calibrate_amplitude_rad(target, n, 1.0);
       EXPECT_NEAR(independent_A_over_lambda(beta0, n), target, 0.01 * target) << "N = " << n;
     }
+  }
+}
+
+// The other definition of A (docs/results.md, sensitivity table): half the
+// body's largest lateral range. A wave of joint angles (a serpenoid in the
+// smooth limit) is not a sine across the axis: its crests are flatter, so at
+// large amplitude it needs a few percent more beta0 for the same excursion
+// than for the same fitted sine (N = 7, A/lambda 0.2: 0.916 against 0.899 rad).
+TEST(Calibration, ExcursionCalibrationGivesTheTargetExcursion) {
+  for (int n : {5, 7, 15, 48}) {
+    for (double target : {0.1, 0.2, 0.3}) {
+      const double beta0 = calibrate_amplitude_rad(target, n, 1.0, scincus::AmplitudeMeasure::Excursion);
+      EXPECT_NEAR(independent_A_over_lambda(beta0, n, true), target, 0.01 * target) << "N = " << n;
+    }
+  }
+  for (double target : {0.2, 0.3}) {
+    const double by_excursion = calibrate_amplitude_rad(target, 48, 1.0, scincus::AmplitudeMeasure::Excursion);
+    EXPECT_GT(by_excursion, 1.03 * calibrate_amplitude_rad(target, 48, 1.0)) << target;
   }
 }
 

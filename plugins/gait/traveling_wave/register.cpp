@@ -13,6 +13,9 @@ SCINCUS_PLUGIN_LIBRARY(traveling_wave) {
           real_param("wavelengths", 1.0, "1", "xi: wavelengths along the body").above(0).range(0, 10),
           real_param("ramp_cycles", 1.0, "1", "cycles over which the amplitude ramps in").range(0, 100),
           real_param("start_s", 0.0, "s", "joints held straight until this time (a bed relaxes first)").range(0, 1e6),
+          choice_param("amplitude_measure", "sine_fit", {"sine_fit", "excursion"},
+                       "A in the calibration: sine_fit = the least-squares sine of one wavelength across the "
+                       "head-tail axis; excursion = half the body's largest lateral range across it"),
       },
       [](const ParamSet& p) -> std::unique_ptr<PluginBase> {
         gait::TravelingWaveParams w;
@@ -22,6 +25,8 @@ SCINCUS_PLUGIN_LIBRARY(traveling_wave) {
         w.wavelengths = p.real("wavelengths");
         w.ramp_cycles = p.real("ramp_cycles");
         w.start_s = p.real("start_s");
+        w.amplitude_measure =
+            p.choice("amplitude_measure") == "excursion" ? AmplitudeMeasure::Excursion : AmplitudeMeasure::SineFit;
         return std::make_unique<gait::TravelingWave>(w, p);
       }});
 }

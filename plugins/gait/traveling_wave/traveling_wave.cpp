@@ -14,7 +14,8 @@ void TravelingWave::setup(World& world) {
     beta0_ = params_.amplitude_rad;
   } else {
     try {
-      beta0_ = calibrate_amplitude_rad(params_.A_over_lambda, segments_, params_.wavelengths);
+      beta0_ = calibrate_amplitude_rad(params_.A_over_lambda, segments_, params_.wavelengths,
+                                      params_.amplitude_measure);
     } catch (const std::domain_error& e) {
       throw source_.error("A_over_lambda", e.what());
     }
@@ -25,6 +26,7 @@ void TravelingWave::setup(World& world) {
   info.wavelengths_on_body = params_.wavelengths;
   info.amplitude_rad = beta0_;
   info.A_over_lambda = params_.amplitude_rad > 0 ? 0.0 : params_.A_over_lambda;
+  info.A_is_excursion = params_.amplitude_measure == AmplitudeMeasure::Excursion;
   info.ramp_cycles = params_.ramp_cycles;
   info.start_s = params_.start_s;
   publish_gait(world, info, instance_name);

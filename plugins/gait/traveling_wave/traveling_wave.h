@@ -3,6 +3,7 @@
 //   beta(i, t) = beta0 * xi * sin(2 pi xi i / N - 2 pi f t),  i = 1..N-1
 // with the amplitude ramped in smoothly over the first `ramp_cycles`.
 #include <scincus/locomotion/robot.h>
+#include <scincus/locomotion/swim.h>
 #include <scincus/scincus.h>
 
 namespace scincus::gait {
@@ -14,6 +15,7 @@ struct TravelingWaveParams {
   double wavelengths = 1.0;       // xi
   double ramp_cycles = 1.0;
   double start_s = 0.0;           // joints held straight until then (a bed relaxes around the body)
+  AmplitudeMeasure amplitude_measure = AmplitudeMeasure::SineFit;  // what A means in the calibration
 };
 
 class TravelingWave : public GaitPlugin {

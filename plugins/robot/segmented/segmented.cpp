@@ -16,6 +16,9 @@ std::vector<ParamDecl> segmented_param_decls() {
       vec3_param("center_m", Vec3(0, 0, 0.027), "m", "centre of the straight body at the start"),
       real_param("yaw_deg", 0.0, "deg", "initial heading of the head (0: +x)").range(-360, 360),
       real_param("max_torque_N_m", 50.0, "N m", "motor torque limit per joint").above(0),
+      choice_param("end_shape", "round", {"round", "flat"},
+                   "round: half discs of the body's width at the joints (docs/model.md §3); flat: plain boxes "
+                   "joint to joint, whose outline opens at a bent joint"),
   };
 }
 
@@ -33,6 +36,7 @@ SegmentedParams segmented_params_from(const ParamSet& p) {
   s.center_m = p.vec3("center_m");
   s.yaw_rad = p.real("yaw_deg") * kPi / 180.0;
   s.max_torque_N_m = p.real("max_torque_N_m");
+  s.flat_ends = p.choice("end_shape") == "flat";
   return s;
 }
 
@@ -51,10 +55,15 @@ void SegmentedRobot::setup(World& world) {
   for (int i = 0; i < n; ++i) {
     BodyDesc d;
     d.name = "segment_" + std::to_string(i);
-    d.shape.kind = ShapeKind::SegmentPrism;
-    d.shape.length_m = seg_len;
-    d.shape.width_m = p.width_m;
-    d.shape.height_m = p.height_m;
+    if (p.flat_ends) {
+      d.shape.kind = ShapeKind::Box;
+      d.shape.half_extents_m = Vec3(0.5 * seg_len, 0.5 * p.width_m, 0.5 * p.height_m);
+    } else {
+      d.shape.kind = ShapeKind::SegmentPrism;
+      d.shape.length_m = seg_len;
+      d.shape.width_m = p.width_m;
+      d.shape.height_m = p.height_m;
+    }
     d.mass_kg = p.mass_kg / n;
     d.pose.position_m = p.center_m + forward * (0.5 * p.length_m - (i + 0.5) * seg_len);
     d.pose.orientation = heading;

@@ -16,6 +16,7 @@ struct SegmentedParams {
   Vec3 center_m = Vec3(0, 0, 0.027);  // centre of the straight body
   double yaw_rad = 0.0;               // heading of the head (0: +x)
   double max_torque_N_m = 50.0;       // per joint motor limit
+  bool flat_ends = false;             // boxes joint to joint instead of half discs at the joints
 };
 
 SegmentedParams segmented_params_from(const ParamSet& params);

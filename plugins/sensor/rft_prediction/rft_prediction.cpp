@@ -69,7 +69,9 @@ void RftPrediction::setup(World& world) {
     if (!(gait.A_over_lambda > 0))
       throw p_.error("segments", "predicting another segment count needs a gait calibrated from A_over_lambda");
     try {
-      wave.amplitude_rad = calibrate_amplitude_rad(gait.A_over_lambda, n, gait.wavelengths_on_body);
+      wave.amplitude_rad = calibrate_amplitude_rad(
+          gait.A_over_lambda, n, gait.wavelengths_on_body,
+          gait.A_is_excursion ? AmplitudeMeasure::Excursion : AmplitudeMeasure::SineFit);
     } catch (const std::domain_error& e) {
       throw p_.error("segments", e.what());
     }

@@ -20,7 +20,7 @@ class SwimSummary : public SensorPlugin {
 
   void setup(World& world) override {
     series_ = world.open_series(instance_name, {"t_s", "com_x_m", "com_y_m", "com_z_m", "wavelength_m",
-                                                "A_over_lambda", "lift_N"});
+                                                "A_over_lambda", "lift_N", "A_over_lambda_excursion"});
     x0_ = robot_center_of_mass(world).x();
     walls_ = world.find_service<ContainerWalls>();
     sample(world);
@@ -37,7 +37,8 @@ class SwimSummary : public SensorPlugin {
     for (BodyHandle b : robot.segments) lift += world.body_applied_force(b).z();
     Sample s{world.time_s(), com.x(), shape.wavelength_m, lift};
     samples_.push_back(s);
-    series_.append({s.t_s, com.x(), com.y(), com.z(), shape.wavelength_m, shape.A_over_lambda(), lift});
+    series_.append({s.t_s, com.x(), com.y(), com.z(), shape.wavelength_m, shape.A_over_lambda(), lift,
+                    shape.A_over_lambda(AmplitudeMeasure::Excursion)});
   }
 
   void finish(World& world) override {

@@ -24,12 +24,13 @@ struct RobotInfo {
 
 /// What the gait prescribes, for sensors and the swim summary.
 struct GaitInfo {
-  static constexpr const char* kServiceName = "scincus.locomotion.GaitInfo/1";
+  static constexpr const char* kServiceName = "scincus.locomotion.GaitInfo/2";
   bool present = false;
   double frequency_hz = 0.0;
   double wavelengths_on_body = 1.0;  // xi
   double amplitude_rad = 0.0;        // beta0
   double A_over_lambda = 0.0;        // the calibration target (0 if beta0 was given)
+  bool A_is_excursion = false;       // the target's A: half the lateral range (else the fitted sine)
   double ramp_cycles = 1.0;          // cycles over which the amplitude ramps in
   double start_s = 0.0;              // the gait starts (ramps in from rest) at this time
 };

@@ -14,11 +14,18 @@ namespace scincus {
 /// from the first point to the last; lambda is the extent along it divided by
 /// the number of wavelengths on the body; A is the amplitude of the
 /// least-squares sinusoid of that wavelength (plus offset and tilt) fitted
-/// across the axis.
+/// across the axis; the excursion is half the body's lateral range across
+/// the axis (the two agree for a pure sine of whole wavelengths).
+enum class AmplitudeMeasure { SineFit, Excursion };
 struct WaveShape {
-  double amplitude_m = 0.0;
+  double amplitude_m = 0.0;   // least-squares sine
+  double excursion_m = 0.0;   // (max - min) / 2 of the lateral offset from the axis
   double wavelength_m = 0.0;
   double A_over_lambda() const { return wavelength_m > 0 ? amplitude_m / wavelength_m : 0.0; }
+  double A_over_lambda(AmplitudeMeasure m) const {
+    if (!(wavelength_m > 0)) return 0.0;
+    return (m == AmplitudeMeasure::Excursion ? excursion_m : amplitude_m) / wavelength_m;
+  }
 };
 WaveShape measure_wave_shape(const std::vector<Eigen::Vector2d>& centerline_m, double wavelengths_on_body);
 

@@ -22,12 +22,12 @@ struct Tracking {
 
 // 0.3 s at 1 Hz with the amplitude ramped in over the first 0.1 s: two
 // tenths of a second at the full amplitude (beta0 ~ 0.9 rad).
-Tracking track(int segments) {
+Tracking track(int segments, const std::string& end_shape = "round") {
   const std::string dir = scincus::test::make_temp_dir("segments");
   scincus::test::write_text(dir + "/s.yaml",
                             "world: {dt_s: 2.0e-5, duration_s: 0.3, gravity_m_s2: [0, 0, -9.81]}\n"
                             "robot: {type: segmented, segments: " + std::to_string(segments) +
-                                ", motion: fixed_depth}\n"
+                                ", motion: fixed_depth, end_shape: " + end_shape + "}\n"
                             "gait: {type: traveling_wave, frequency_hz: 1.0, ramp_cycles: 0.1}\n"
                             "sensors: {joint_torque: {rate_hz: 1000}}\n");
   auto r = scincus::test::run_scincus("run " + dir + "/s.yaml --quiet --out " + dir + "/out");
@@ -47,6 +47,14 @@ TEST(SegmentCount, ChainsOfShortSegmentsTrackTheGait) {
     // the wave's largest joint angle beta0 * xi at full amplitude; 0.9 rad for N = 7, less for more joints
     EXPECT_GT(t.largest_angle_rad, 0.1) << n << " segments";
   }
+}
+
+// Flat ends (boxes joint to joint, the sensitivity table's other end shape)
+// change the bodies' shape and inertia, not the chain: it tracks as well.
+TEST(SegmentCount, FlatEndedChainTracksTheGait) {
+  const Tracking t = track(7, "flat");
+  EXPECT_LT(t.max_error_deg, 0.01);
+  EXPECT_GT(t.largest_angle_rad, 0.5);
 }
 
 }  // namespace
