@@ -35,6 +35,7 @@ include(cmake/ScincusPlugin.cmake)
 
 add_subdirectory(kernel)
 add_subdirectory(locomotion)
+add_subdirectory(interop)
 add_subdirectory(lua)
 add_subdirectory(app)
 

@@ -1,36 +1,27 @@
-// The `scincus` command: run, check, plugins, script.
+// The `scincus` command: run, check, plugins, script, export. The command
+// line is CLI11's: `--help` on every subcommand, typed options that refuse
+// "abc" for a number, and an unknown option or a stray word is an error.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
-#include "scincus/lua/script.h"
+#include "export.h"
+#include "plugins_reference.h"
 #include "scincus/error.h"
+#include "scincus/log.h"
+#include "scincus/lua/script.h"
 #include "scincus/registry.h"
 #include "scincus/scene.h"
 #include "scincus/version.h"
 
 namespace {
-
-const char* kUsage =
-    "usage:\n"
-    "  scincus run SCENE.yaml [--set KEY=VALUE]... [--out DIR] [--threads N] [--quiet]\n"
-    "              [--checkpoint-every SECONDS] [--stop-at SECONDS]\n"
-    "  scincus run --resume RUN_DIR [--threads N] [--checkpoint-every SECONDS]\n"
-    "  scincus check SCENE.yaml [--set KEY=VALUE]...   validate only\n"
-    "  scincus script [--sandbox] [--wall-limit S] FILE.lua [ARGS]...\n"
-    "  scincus plugins                                 list plugins and their parameters\n"
-    "common options: --plugin-path DIR (repeatable; also SCINCUS_PLUGIN_PATH)\n"
-    "exit codes: 0 done, 2 bad input, 3 simulation failed, 1 internal error\n";
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 void on_signal(int sig) {
   // The first signal asks the run to stop cleanly (outputs flushed); a
@@ -42,82 +33,17 @@ void on_signal(int sig) {
   scincus::request_stop();
 }
 
-std::string value_text(const scincus::ParamDecl& d) {
-  using scincus::ParamType;
-  if (!d.default_value) {
-    if (d.type == ParamType::Plugin) return d.default_plugin.empty() ? "(required)" : d.default_plugin;
-    if (d.type == ParamType::Record) return "";
-    return d.optional ? "(optional)" : "(required)";
-  }
-  const scincus::Value& v = *d.default_value;
-  char buf[64];
-  if (auto x = std::get_if<double>(&v)) { std::snprintf(buf, sizeof buf, "%g", *x); return buf; }
-  if (auto x = std::get_if<long long>(&v)) return std::to_string(*x);
-  if (auto x = std::get_if<bool>(&v)) return *x ? "true" : "false";
-  if (auto x = std::get_if<std::string>(&v)) return x->empty() ? "\"\"" : *x;
-  if (auto x = std::get_if<scincus::Vec3>(&v)) {
-    std::snprintf(buf, sizeof buf, "[%g, %g, %g]", x->x(), x->y(), x->z());
-    return buf;
-  }
-  if (auto x = std::get_if<std::vector<double>>(&v)) {
-    std::string s = "[";
-    for (size_t i = 0; i < x->size(); ++i) {
-      std::snprintf(buf, sizeof buf, "%s%g", i ? ", " : "", (*x)[i]);
-      s += buf;
-    }
-    return s + "]";
-  }
-  return "[]";
-}
-
-std::string range_text(const scincus::ParamDecl& d) {
-  using scincus::ParamType;
-  if (d.type == ParamType::Choice) {
-    std::string s;
-    for (const auto& c : d.choices) s += (s.empty() ? "" : "|") + c;
-    return s;
-  }
-  if (d.type == ParamType::Plugin) return "kind " + d.plugin_kind;
-  if (std::isinf(d.min) && std::isinf(d.max)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%s%g, %g]", d.min_exclusive ? "(" : "[", d.min, d.max);
-  return buf;
-}
-
-void print_decls(const std::vector<scincus::ParamDecl>& decls, int indent) {
-  for (const auto& d : decls) {
-    std::printf("%*s%-22s %-10s %-16s %-14s %-18s %s\n", indent, "", d.name.c_str(),
-                scincus::param_type_name(d.type), d.unit.c_str(), value_text(d).c_str(),
-                range_text(d).c_str(), d.doc.c_str());
-    if (!d.children.empty()) print_decls(d.children, indent + 2);
-  }
-}
-
-int command_plugins(const std::vector<std::string>& plugin_path) {
-  scincus::Registry& registry = scincus::default_registry(plugin_path);
-  std::printf("Scincus %s, SDK version %d\n", scincus::kVersionString, scincus::kSdkVersion);
-  for (const auto* p : registry.all()) {
-    std::printf("\n%s/%s  version %s  (%s)\n  %s\n", p->kind.c_str(), p->name.c_str(), p->version.c_str(),
-                p->library.c_str(), p->doc.c_str());
-    if (p->params.empty()) continue;
-    std::printf("  %-22s %-10s %-16s %-14s %-18s %s\n", "parameter", "type", "unit", "default", "range", "doc");
-    print_decls(p->params, 2);
-  }
-  return 0;
-}
-
 struct SceneArgs {
   std::string scene;
   std::vector<std::string> sets;
   std::string out;
   int threads = 0;
-  bool quiet = false;
   double checkpoint_every_s = 0.0;
   double stop_at_s = 0.0;
   std::string resume_dir;
 };
 
-int command_run(const SceneArgs& args, const std::vector<std::string>& plugin_path, bool check_only) {
+int command_run(const SceneArgs& args, const std::vector<std::string>& plugin_path, bool check_only, bool quiet) {
   // First of all: a signal while the plugins load or the scene resolves
   // asks the run to stop before its first step instead of killing it.
   signal(SIGINT, on_signal);
@@ -138,111 +64,171 @@ int command_run(const SceneArgs& args, const std::vector<std::string>& plugin_pa
   options.checkpoint_every_s = args.checkpoint_every_s;
   options.stop_at_s = args.stop_at_s;
   options.threads = args.threads;
-  options.quiet = args.quiet;
-  if (!args.quiet) std::fprintf(stderr, "scincus: running %s -> %s\n", args.scene.c_str(), options.output_dir.c_str());
+  options.quiet = quiet;
+  scincus::log_message(scincus::LogLevel::Info, "scincus",
+                       "running " + (args.scene.empty() ? args.resume_dir : args.scene) + " -> " + options.output_dir);
   scincus::run_scene(resolved, registry, options);
-  if (!args.quiet) std::fprintf(stderr, "scincus: done: %s/summary.json\n", options.output_dir.c_str());
+  scincus::log_message(scincus::LogLevel::Info, "scincus", "done: " + options.output_dir + "/summary.json");
   return 0;
+}
+
+// Commands that live outside the kernel (the renderer, say) are programs
+// named scincus-COMMAND next to this one, as git does with its commands.
+// Returns only when there is no such program.
+void exec_external_command(int argc, char** argv) {
+  const std::string command = argv[1];
+  if (command.empty() || command[0] == '-' || command.find('/') != std::string::npos) return;
+  std::string self = argv[0];
+  char exe[4096];
+  const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n > 0) self.assign(exe, static_cast<size_t>(n));
+  const std::string helper = self.substr(0, self.rfind('/') + 1) + "scincus-" + command;
+  if (access(helper.c_str(), X_OK) != 0) return;
+  std::vector<char*> child_argv;
+  child_argv.push_back(const_cast<char*>(helper.c_str()));
+  for (int i = 2; i < argc; ++i) child_argv.push_back(argv[i]);
+  child_argv.push_back(nullptr);
+  execv(helper.c_str(), child_argv.data());
+  std::fprintf(stderr, "scincus: cannot start %s: %s\n", helper.c_str(), std::strerror(errno));
+  std::exit(1);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "-h" || args[0] == "--help") {
-    std::fputs(kUsage, args.empty() ? stderr : stdout);
-    return args.empty() ? 2 : 0;
-  }
-  if (args[0] == "--version") {
-    std::printf("scincus %s (SDK %d)\n", scincus::kVersionString, scincus::kSdkVersion);
-    return 0;
-  }
-  std::string command = args[0];
-  // Commands that live outside the kernel (the renderer, say) are programs
-  // named scincus-COMMAND next to this one, as git does with its commands.
-  if (command != "run" && command != "check" && command != "plugins" && command != "script") {
-    std::string self = argv[0];
-    char exe[4096];
-    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (n > 0) self.assign(exe, static_cast<size_t>(n));
-    std::string helper = self.substr(0, self.rfind('/') + 1) + "scincus-" + command;
-    if (command.find('/') == std::string::npos && access(helper.c_str(), X_OK) == 0) {
-      std::vector<char*> child_argv;
-      child_argv.push_back(const_cast<char*>(helper.c_str()));
-      for (int i = 2; i < argc; ++i) child_argv.push_back(argv[i]);
-      child_argv.push_back(nullptr);
-      execv(helper.c_str(), child_argv.data());
-      std::fprintf(stderr, "scincus: cannot start %s: %s\n", helper.c_str(), std::strerror(errno));
-      return 1;
-    }
-  }
+  const std::vector<std::string> builtin = {"run", "check", "plugins", "script", "export"};
+  if (argc > 1 && std::find(builtin.begin(), builtin.end(), argv[1]) == builtin.end())
+    exec_external_command(argc, argv);
+
+  CLI::App app{"Scincus: limbless robots swimming on and inside granular media.\n"
+               "Exit codes: 0 done, 2 bad input, 3 simulation failed, 1 internal error.",
+               "scincus"};
+  app.require_subcommand(1);
+  app.fallthrough();  // the common options may also follow the subcommand
+  app.set_version_flag("--version", std::string("scincus ") + scincus::kVersionString + " (SDK " +
+                                        std::to_string(scincus::kSdkVersion) + ")");
+  std::vector<std::string> plugin_path;
+  bool quiet = false, verbose = false;
+  double heartbeat_s = scincus::heartbeat_s();
+  app.add_option("--plugin-path", plugin_path, "a folder of plugin libraries (repeatable; also SCINCUS_PLUGIN_PATH)")
+      ->type_name("DIR");
+  auto* quiet_flag = app.add_flag("-q,--quiet", quiet, "warnings and errors only");
+  app.add_flag("-v,--verbose", verbose, "debug messages too")->excludes(quiet_flag);
+  app.add_option("--heartbeat", heartbeat_s,
+                 "seconds between progress lines when stderr is not a terminal (a log, a Slurm job); 0: none")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+
+  SceneArgs scene_args;
+  auto add_scene_options = [&](CLI::App* sub) {
+    sub->add_option("--set", scene_args.sets, "a scene parameter (frequency_hz=1) or dotted key "
+                                              "(gait.A_over_lambda=0.25); repeatable")
+        ->type_name("KEY=VALUE");
+  };
+  CLI::App* run = app.add_subcommand("run", "run a scene (or resume a run) and write its outputs");
+  run->add_option("scene", scene_args.scene, "the scene file")->type_name("SCENE.yaml");
+  add_scene_options(run);
+  run->add_option("--out", scene_args.out, "output folder (default runs/<scene name>)")->type_name("DIR");
+  run->add_option("--threads", scene_args.threads, "threads for the granular bed (default: OpenMP's)")
+      ->check(CLI::Range(1, 1024));
+  run->add_option("--checkpoint-every", scene_args.checkpoint_every_s,
+                  "write DIR/checkpoint.bin every so many seconds of simulated time")
+      ->check(CLI::PositiveNumber)
+      ->type_name("SECONDS");
+  run->add_option("--stop-at", scene_args.stop_at_s, "stop (with a checkpoint) at this simulated time")
+      ->check(CLI::PositiveNumber)
+      ->type_name("SECONDS");
+  auto* resume = run->add_option("--resume", scene_args.resume_dir, "continue the run in DIR from its checkpoint")
+                     ->type_name("DIR");
+
+  CLI::App* check = app.add_subcommand("check", "validate a scene without running it");
+  check->add_option("scene", scene_args.scene, "the scene file")->required()->type_name("SCENE.yaml");
+  add_scene_options(check);
+
+  std::string reference_filter;
+  bool reference_json = false, reference_markdown = false;
+  CLI::App* plugins = app.add_subcommand("plugins", "the world keys and every plugin, with parameters, units, "
+                                                    "defaults and ranges");
+  plugins->add_option("name", reference_filter, "a plugin (NAME or KIND/NAME), a kind, or `world`");
+  auto* json_flag = plugins->add_flag("--json", reference_json, "as JSON");
+  plugins->add_flag("--markdown", reference_markdown, "as Markdown tables (the plugin READMEs' layout)")
+      ->excludes(json_flag);
+
+  scincus::ScriptOptions script;
+  CLI::App* script_cmd = app.add_subcommand("script", "run a Lua experiment script");
+  script_cmd->add_flag("--sandbox", script.sandbox, "confine the script's files, processes and wall time");
+  script_cmd->add_option("--wall-limit", script.wall_limit_s, "stop the script after this many seconds")
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("SECONDS");
+  script_cmd->add_option("--out", script.sandbox_out_dir, "the only folder a sandboxed script may write")
+      ->type_name("DIR");
+  // FILE.lua and every word after it, options included, are the script's: no
+  // positional is declared, so parsing stops at the first word that is not
+  // one of the options above and the rest is remaining().
+  script_cmd->prefix_command();
+  // Its words must not fall through to the top level's options, so the
+  // common options it takes are its own.
+  script_cmd->fallthrough(false);
+  script_cmd->add_flag("-q,--quiet", quiet, "warnings and errors only");
+  script_cmd->add_option("--plugin-path", plugin_path, "a folder of plugin libraries (repeatable)")->type_name("DIR");
+  script_cmd->footer("FILE.lua [ARGS...]: the Lua script; every word after it goes to the script's `arg` table");
+
+  std::string export_dir, export_to, export_out;
+  CLI::App* export_cmd = app.add_subcommand("export", "a run's snapshots as ParaView (VTK) or OVITO (LAMMPS dump) files");
+  export_cmd->add_option("run_dir", export_dir, "the run's folder")->required()->type_name("RUN_DIR");
+  export_cmd->add_option("--to", export_to, "the format")->required()->check(CLI::IsMember({"vtk", "lammps-dump"}));
+  export_cmd->add_option("--out", export_out, "output folder (default: inside RUN_DIR)")->type_name("DIR");
+
   try {
-    std::vector<std::string> plugin_path;
-    SceneArgs scene_args;
-    scincus::ScriptOptions script;
-    bool script_file_seen = false;
-    for (size_t i = 1; i < args.size(); ++i) {
-      const std::string& a = args[i];
-      auto value = [&](const char* what) -> std::string {
-        if (i + 1 >= args.size()) throw UsageError(a + " needs " + what);
-        return args[++i];
-      };
-      if (command == "script" && script_file_seen) {
-        script.args.push_back(a);
-        continue;
-      }
-      if (a == "--plugin-path") plugin_path.push_back(value("a folder"));
-      else if (command == "script" && a == "--sandbox") script.sandbox = true;
-      else if (command == "script" && a == "--wall-limit") script.wall_limit_s = std::atof(value("seconds").c_str());
-      else if (command == "script" && a == "--out") script.sandbox_out_dir = value("a folder");
-      else if (command == "script" && a == "--quiet") script.quiet = true;
-      else if (command == "script" && a.rfind("--", 0) != 0) {
-        script.script_path = a;
-        script_file_seen = true;
-      } else if (a == "--set") scene_args.sets.push_back(value("KEY=VALUE"));
-      else if (a.rfind("--set=", 0) == 0) scene_args.sets.push_back(a.substr(6));
-      else if (a == "--out") scene_args.out = value("a folder");
-      else if (a == "--threads") {
-        std::string t = value("a count");
-        char* end = nullptr;
-        long n = std::strtol(t.c_str(), &end, 10);
-        if (*end || n < 1 || n > 1024) throw UsageError("--threads takes a count from 1 to 1024, got '" + t + "'");
-        scene_args.threads = static_cast<int>(n);
-      } else if (a == "--quiet") scene_args.quiet = true;
-      else if (a == "--resume") scene_args.resume_dir = value("a run directory");
-      else if (a == "--stop-at") {
-        std::string t = value("a simulated time in seconds");
-        char* end = nullptr;
-        double v = std::strtod(t.c_str(), &end);
-        if (*end || !(v > 0) || !std::isfinite(v)) throw UsageError("--stop-at takes a positive time, got '" + t + "'");
-        scene_args.stop_at_s = v;
-      } else if (a == "--checkpoint-every") {
-        std::string t = value("seconds of simulated time");
-        char* end = nullptr;
-        double v = std::strtod(t.c_str(), &end);
-        if (*end || !(v > 0) || !std::isfinite(v))
-          throw UsageError("--checkpoint-every takes a positive number of seconds, got '" + t + "'");
-        scene_args.checkpoint_every_s = v;
-      }
-      else if (a.rfind("--", 0) == 0) throw UsageError("unknown option " + a);
-      else if (scene_args.scene.empty()) scene_args.scene = a;
-      else throw UsageError("unexpected argument '" + a + "'");
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "scincus: %s (scincus %s--help)\n", e.what(),
+                 app.get_subcommands().empty() ? "" : (app.get_subcommands()[0]->get_name() + " ").c_str());
+    return 2;
+  }
+
+  scincus::set_log_threshold(quiet ? scincus::LogLevel::Warning
+                             : verbose ? scincus::LogLevel::Debug
+                                       : scincus::LogLevel::Info);
+  scincus::set_heartbeat_s(heartbeat_s);
+  try {
+    if (*plugins) {
+      const auto format = reference_json       ? scincus::app::ReferenceFormat::Json
+                          : reference_markdown ? scincus::app::ReferenceFormat::Markdown
+                                               : scincus::app::ReferenceFormat::Text;
+      return scincus::app::print_plugins_reference(scincus::default_registry(plugin_path), reference_filter, format);
     }
-    if (command == "plugins") return command_plugins(plugin_path);
-    if (command == "run" || command == "check") {
-      if (!scene_args.resume_dir.empty() && (!scene_args.scene.empty() || !scene_args.sets.empty() || !scene_args.out.empty()))
-        throw UsageError("--resume takes the run directory alone (no scene, --set or --out)");
-      if (scene_args.scene.empty() && scene_args.resume_dir.empty()) throw UsageError(command + " needs a scene file");
-      return command_run(scene_args, plugin_path, command == "check");
+    if (*run || *check) {
+      if (*run && resume->count() > 0 && (!scene_args.scene.empty() || !scene_args.sets.empty() || !scene_args.out.empty()))
+        throw CLI::ValidationError("--resume takes the run directory alone (no scene, --set or --out)");
+      if (scene_args.scene.empty() && scene_args.resume_dir.empty())
+        throw CLI::ValidationError("run needs a scene file (or --resume DIR)");
+      return command_run(scene_args, plugin_path, check->parsed(), quiet);
     }
-    if (command == "script") {
-      if (script.script_path.empty()) throw UsageError("script needs a Lua file");
+    if (*script_cmd) {
       script.plugin_path = plugin_path;
+      script.quiet = quiet;
+      std::vector<std::string> words = script_cmd->remaining();
+      if (words.empty()) throw CLI::ValidationError("script needs a Lua file (scincus script --help)");
+      script.script_path = words.front();
+      script.args.assign(words.begin() + 1, words.end());
       return scincus::run_lua_script(script);
     }
-    throw UsageError("unknown command '" + command + "'");
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "scincus: %s\n%s", e.what(), kUsage);
+    if (*export_cmd) {
+      std::vector<std::string> args = {export_dir, "--to", export_to};
+      if (quiet) args.push_back("--quiet");
+      if (!export_out.empty()) args.insert(args.end(), {"--out", export_out});
+      return scincus::app::command_export(args);
+    }
+    return 2;
+  } catch (const CLI::ValidationError& e) {
+    std::fprintf(stderr, "scincus: %s\n", e.what());
     return 2;
   } catch (const scincus::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -1,13 +1,15 @@
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)
 
 # Every module keeps its tests beside it, in a tests/ folder: kernel/tests,
-# lua/tests, lua/sweep/tests, locomotion/tests, plugins/<kind>/<name>/tests,
-# fuzz/tests. This folder holds only what they share (test_util.h). One test
-# executable per *_test.cpp, each linking the kernel; plugins are found
-# through SCINCUS_PLUGIN_PATH, exactly as a user's.
+# lua/tests, lua/sweep/tests, locomotion/tests, interop/tests, app/tests,
+# plugins/<kind>/<name>/tests, fuzz/tests. This folder holds only what they
+# share (test_util.h). One test executable per *_test.cpp, each linking the
+# kernel; plugins are found through SCINCUS_PLUGIN_PATH, exactly as a user's.
 set(TEST_SOURCES "")
-foreach(pattern kernel/tests lua/tests lua/sweep/tests locomotion/tests plugins/*/*/tests fuzz/tests)
+foreach(pattern kernel/tests lua/tests lua/sweep/tests locomotion/tests interop/tests app/tests plugins/*/*/tests
+    fuzz/tests)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${pattern}/*_test.cpp)
   list(APPEND TEST_SOURCES ${sources})
 endforeach()
@@ -26,8 +28,8 @@ foreach(src ${TEST_SOURCES})
   add_executable(${test_name} ${src} ${test_helpers})
   target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${test_dir} ${CMAKE_SOURCE_DIR}/plugins
     ${CMAKE_SOURCE_DIR})
-  target_link_libraries(${test_name} PRIVATE scincus scincus_locomotion scincus_lua scincus_rft_core
-    GTest::gtest_main OpenMP::OpenMP_CXX)
+  target_link_libraries(${test_name} PRIVATE scincus scincus_locomotion scincus_lua scincus_rft_core scincus_interop
+    GTest::gtest_main OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
   target_compile_definitions(${test_name} PRIVATE
     SCINCUS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SCINCUS_BINARY_DIR="${CMAKE_BINARY_DIR}"

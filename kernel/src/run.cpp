@@ -47,39 +47,30 @@ WorldSettings settings_from(const ParamSet& w) {
   return s;
 }
 
-std::string format_duration(double s) {
-  char buf[32];
-  if (!std::isfinite(s) || s < 0) return "--:--";
-  int total = static_cast<int>(s + 0.5);
-  std::snprintf(buf, sizeof buf, "%d:%02d:%02d", total / 3600, total / 60 % 60, total % 60);
-  return buf;
-}
-
-class Progress {
+// The run's progress: simulated time, percent, ETA and particle-steps/s, in
+// place on a terminal and as a heartbeat line in a log (scincus/log.h).
+class RunProgress {
  public:
-  Progress(bool enabled, double duration_s) : enabled_(enabled), duration_s_(duration_s) {}
+  explicit RunProgress(double duration_s) : duration_s_(duration_s) {}
   void update(double t_s, long long particle_steps, bool final = false) {
-    if (!enabled_) return;
-    auto now = std::chrono::steady_clock::now();
-    double since = std::chrono::duration<double>(now - last_).count();
-    if (!final && since < 0.5) return;
-    last_ = now;
-    double wall = std::chrono::duration<double>(now - start_).count();
-    double frac = duration_s_ > 0 ? t_s / duration_s_ : 1.0;
-    double eta = frac > 0 ? wall * (1 - frac) / frac : NAN;
-    std::fprintf(stderr, "\r  t = %.4g / %.4g s  %5.1f%%  ETA %s", t_s, duration_s_, 100 * frac,
-                 format_duration(eta).c_str());
-    if (particle_steps > 0 && wall > 0) std::fprintf(stderr, "  %.3g particle-steps/s", particle_steps / wall);
-    std::fprintf(stderr, "   ");
-    if (final) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
+    line_.update(
+        [&] {
+          const double wall_s = line_.elapsed_s();
+          const double frac = duration_s_ > 0 ? t_s / duration_s_ : 1.0;
+          const double eta_s = frac > 0 ? wall_s * (1 - frac) / frac : NAN;
+          char text[192];
+          int n = std::snprintf(text, sizeof text, "t = %.4g / %.4g s  %5.1f%%  ETA %s", t_s, duration_s_,
+                                100 * frac, format_duration_s(eta_s).c_str());
+          if (particle_steps > 0 && wall_s > 0 && n > 0 && n < static_cast<int>(sizeof text))
+            std::snprintf(text + n, sizeof text - n, "  %.3g particle-steps/s", particle_steps / wall_s);
+          return std::string(text);
+        },
+        final);
   }
 
  private:
-  bool enabled_;
   double duration_s_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-  std::chrono::steady_clock::time_point last_ = start_;
+  ProgressLine line_{"scincus"};
 };
 
 struct PluginSlot {
@@ -145,9 +136,14 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
   for (auto* group : {&robot, &gait, &contacts, &sensors})
     for (auto& slot : *group) all.push_back(&slot);
 
+  // DIR/status holds the summary's status alone ("ok", "failed",
+  // "interrupted"; "running" until the end): what a batch script reads.
   auto write_summary = [&] {
-    if (!options.output_dir.empty())
-      write_file_atomically(options.output_dir + "/summary.json", summary.to_json());
+    if (options.output_dir.empty()) return;
+    write_file_atomically(options.output_dir + "/summary.json", summary.to_json());
+    if (const auto* status_entry = summary.find("status"))
+      if (const auto* text = std::get_if<std::string>(status_entry))
+        write_file_atomically(options.output_dir + "/status", *text + "\n");
   };
 
   // Setup errors are bad input (exit 2); nothing has run yet.
@@ -238,8 +234,8 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
   }
 
   const long long steps = static_cast<long long>(std::llround(settings.duration_s / settings.dt_s));
-  bool show_progress = options.progress && !options.quiet && isatty(STDERR_FILENO);
-  Progress progress(show_progress, settings.duration_s);
+  std::unique_ptr<RunProgress> progress;
+  if (options.progress && !options.quiet) progress = std::make_unique<RunProgress>(settings.duration_s);
   const std::vector<JointHandle>& actuated = world.actuated_joints();
   std::vector<double> angles(actuated.size(), 0.0);
   std::string failure;
@@ -294,7 +290,7 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
       }
       acting = nullptr;
       summary.set_writer(nullptr);
-      progress.update(world.time_s(), particles * world.step_index());
+      if (progress) progress->update(world.time_s(), particles * world.step_index());
       if (g_observer) g_observer(world.time_s(), settings.duration_s);
     }
   } catch (const std::exception& e) {
@@ -304,7 +300,8 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
     std::snprintf(where, sizeof where, " after step %lld (t = %.6g s)", world.step_index(), world.time_s());
     failure = std::string(acting ? acting->label + ": " : "") + e.what() + where;
   }
-  progress.update(world.time_s(), particles * world.step_index(), true);
+  if (progress) progress->update(world.time_s(), particles * world.step_index(), true);
+  progress.reset();
 
   // Every plugin finishes, also after a failure, so what was computed is kept.
   for (auto* slot : all) {

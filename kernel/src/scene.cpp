@@ -1,5 +1,6 @@
 // Scene loading, overrides, validation against plugin declarations, and the
 // resolved scene. Every error names file:line:column and the dotted key.
+#include "scincus/number_text.h"
 #include "scincus/scene.h"
 
 #include <yaml-cpp/yaml.h>
@@ -33,18 +34,12 @@ std::string join_key(const std::string& path, const std::string& key) {
 
 std::string format_number(double v) {
   char buf[40];
+  // Whole numbers as integers ("200000", not "2e+05") keep resolved scenes readable.
   if (v == std::floor(v) && std::fabs(v) < 1e15) {
     std::snprintf(buf, sizeof buf, "%.0f", v);
     return buf;
   }
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  // Shortest text that reads back identically keeps resolved scenes readable.
-  for (int precision = 1; precision <= 17; ++precision) {
-    char shortbuf[40];
-    std::snprintf(shortbuf, sizeof shortbuf, "%.*g", precision, v);
-    if (std::strtod(shortbuf, nullptr) == v) return shortbuf;
-  }
-  return buf;
+  return shortest_number_text(v);
 }
 
 bool parse_real(const std::string& text, double& out) {
@@ -645,5 +640,7 @@ std::string Scene::get(const std::string& key, const Registry& registry) const {
   e << YAML::Flow << node;
   return e.c_str();
 }
+
+std::vector<ParamDecl> world_param_decls() { return world_decls(); }
 
 }  // namespace scincus

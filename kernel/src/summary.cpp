@@ -2,6 +2,9 @@
 
 #include "scincus/error.h"
 #include "scincus/json_text.h"
+#include "scincus/number_text.h"
+
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -59,53 +62,29 @@ double Summary::number(const std::string& key) const {
   return NAN;
 }
 
-std::string json_number_text(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-std::string json_quote(const std::string& s) {
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (c < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += static_cast<char>(c);
-        }
-    }
-  }
-  return out + "\"";
-}
+std::string json_number_text(double v) { return std::isfinite(v) ? shortest_number_text(v) : "null"; }
+std::string json_quote(const std::string& s) { return nlohmann::json(s).dump(); }
 
 std::string Summary::to_json() const {
+  // One key per line in the order the run wrote them (lists on their key's
+  // line, so a summary reads top to bottom); numbers as the shortest text
+  // that reads back exactly; NaN and infinities as null.
+  auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
   std::string out = "{\n";
   for (size_t i = 0; i < entries_.size(); ++i) {
     const auto& [key, entry] = entries_[i];
-    out += "  " + json_quote(key) + ": ";
-    if (auto d = std::get_if<double>(&entry)) out += json_number_text(*d);
-    else if (auto n = std::get_if<long long>(&entry)) out += std::to_string(*n);
-    else if (auto b = std::get_if<bool>(&entry)) out += *b ? "true" : "false";
-    else if (auto s = std::get_if<std::string>(&entry)) out += json_quote(*s);
+    nlohmann::json value;
+    if (auto d = std::get_if<double>(&entry)) value = number(*d);
+    else if (auto n = std::get_if<long long>(&entry)) value = *n;
+    else if (auto b = std::get_if<bool>(&entry)) value = *b;
+    else if (auto s = std::get_if<std::string>(&entry)) value = *s;
     else if (auto l = std::get_if<std::vector<double>>(&entry)) {
-      out += "[";
-      for (size_t j = 0; j < l->size(); ++j) out += (j ? ", " : "") + json_number_text((*l)[j]);
-      out += "]";
+      value = nlohmann::json::array();
+      for (double x : *l) value.push_back(number(x));
     } else if (auto t = std::get_if<std::vector<std::string>>(&entry)) {
-      out += "[";
-      for (size_t j = 0; j < t->size(); ++j) out += (j ? ", " : "") + json_quote((*t)[j]);
-      out += "]";
+      value = *t;
     }
-    out += i + 1 < entries_.size() ? ",\n" : "\n";
+    out += "  " + nlohmann::json(key).dump() + ": " + value.dump() + (i + 1 < entries_.size() ? ",\n" : "\n");
   }
   return out + "}\n";
 }

@@ -3,6 +3,7 @@
 #include "scincus/world.h"
 
 #include "scincus/files.h"
+#include "scincus/log.h"
 
 #include <btBulletDynamicsCommon.h>
 #include <omp.h>
@@ -410,8 +411,8 @@ void* World::find_service_named(const char* type_name) const {
 }
 
 void World::log(LogLevel level, const std::string& source, const std::string& text) const {
-  if (level == LogLevel::Info && impl_->quiet) return;
-  std::fprintf(stderr, "%s: %s%s\n", source.c_str(), level == LogLevel::Warning ? "warning: " : "", text.c_str());
+  if (impl_->quiet && (level == LogLevel::Info || level == LogLevel::Debug)) return;
+  log_message(level, source, text);
 }
 bool World::quiet() const { return impl_->quiet; }
 bool World::stop_requested() const { return stop_requests() > 0; }

@@ -26,7 +26,7 @@ TEST(OutOfTreePlugin, BuildsAgainstInstalledSdkAndRuns) {
   std::string exe = prefix + "/bin/scincus";
   r = run_command("env -u SCINCUS_PLUGIN_PATH " + exe + " plugins --plugin-path " + tmp + "/build");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("sensor/head_height  version 0.1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("sensor/head_height  (version 0.1)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("robot/segmented"), std::string::npos) << r.output;
 
   scincus::test::write_text(tmp + "/s.yaml",

@@ -57,7 +57,7 @@ TEST(WallClearance, RobotNearTheFrontWallIsMeasuredAndWarned) {
   EXPECT_NE(r.summary.find("\"min_wall_clearance_wall\": \"x_max\""), std::string::npos) << r.summary;
   EXPECT_NE(r.summary.find("\"min_wall_clearance_by_wall_m\": ["), std::string::npos);
   EXPECT_NE(r.summary.find("\"warnings\": [\"swim_summary: the robot came within"), std::string::npos) << r.summary;
-  EXPECT_NE(r.output.find("warning: swim_summary: the robot came within 0.036 m"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("swim_summary: warning: the robot came within 0.036 m"), std::string::npos) << r.output;
 }
 
 TEST(WallClearance, RobotFarFromEveryWallHasNoWarning) {

@@ -79,6 +79,12 @@ void push_yaml_text(lua_State* L, const std::string& yaml_text);  // YAML/JSON -
 /// null_as_nan: JSON null (a non-finite number in summary.json) reads as NaN.
 void push_yaml_file(lua_State* L, const std::string& path, bool null_as_nan = false);
 void push_summary(lua_State* L, const Summary& summary);
+/// Strict JSON (json.cpp): duplicate keys and anything that is not JSON are
+/// errors naming `what` (a path); null_as_nan as for push_yaml_file.
+void push_json_text(lua_State* L, const std::string& text, const std::string& what, bool null_as_nan = false);
+void push_json_file(lua_State* L, const std::string& path, bool null_as_nan = false);
+/// The Lua value at `index` as JSON text (sorted keys, shortest numbers).
+std::string lua_to_json(lua_State* L, int index);
 /// Reads a CSV into a table of columns; pushes the table and the header list.
 void push_csv_file(lua_State* L, const std::string& path);
 /// Pushes {sensor = {column = {...}}} for DIR/series/*.csv.

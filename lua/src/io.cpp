@@ -13,7 +13,7 @@
 #include <set>
 #include <sstream>
 
-#include "scincus/json_text.h"
+#include "scincus/log.h"
 #include "internal.h"
 
 
@@ -138,81 +138,16 @@ int l_read_csv(lua_State* L) {
 // ---------------------------------------------------------------- JSON
 
 
-void json_value(lua_State* L, int index, int depth, std::string& out) {
-  index = lua_absindex(L, index);
-  if (depth > 100) raise(L, 2, "write_json: a table nested too deep (a cycle?)");
-  // One value pushed per level: past LUA_MINSTACK the Lua API does not check.
-  luaL_checkstack(L, 4, "write_json: a table nested too deep");
-  std::string pad(static_cast<size_t>(2 * (depth + 1)), ' ');
-  std::string pad_end(static_cast<size_t>(2 * depth), ' ');
-  switch (lua_type(L, index)) {
-    case LUA_TNIL: out += "null"; return;
-    case LUA_TBOOLEAN: out += lua_toboolean(L, index) ? "true" : "false"; return;
-    case LUA_TNUMBER: {
-      if (lua_isinteger(L, index)) {
-        out += std::to_string(static_cast<long long>(lua_tointeger(L, index)));
-        return;
-      }
-      double v = lua_tonumber(L, index);
-      out += std::isfinite(v) ? format_number(v) : "null";
-      return;
-    }
-    case LUA_TSTRING: out += json_quote(lua_tostring(L, index)); return;
-    case LUA_TTABLE: break;
-    default: raise(L, 2, std::string("write_json: a ") + luaL_typename(L, index) + " has no JSON form");
-  }
-  lua_Integer n = static_cast<lua_Integer>(lua_rawlen(L, index));
-  lua_Integer count = 0;
-  std::vector<std::string> keys;
-  bool string_keys = true;
-  lua_pushnil(L);
-  while (lua_next(L, index)) {
-    lua_pop(L, 1);
-    ++count;
-    if (lua_type(L, -1) == LUA_TSTRING) keys.push_back(lua_tostring(L, -1));
-    else string_keys = false;
-  }
-  if (count == 0) {
-    out += "[]";
-    return;
-  }
-  if (count == n) {
-    out += "[";
-    for (lua_Integer i = 1; i <= n; ++i) {
-      out += (i > 1 ? ", " : "");
-      lua_geti(L, index, i);
-      json_value(L, -1, depth + 1, out);
-      lua_pop(L, 1);
-    }
-    out += "]";
-    return;
-  }
-  if (!string_keys) raise(L, 2, "write_json: a table mixes list entries and named fields");
-  std::sort(keys.begin(), keys.end());
-  out += "{\n";
-  for (size_t k = 0; k < keys.size(); ++k) {
-    out += pad + json_quote(keys[k]) + ": ";
-    lua_getfield(L, index, keys[k].c_str());
-    json_value(L, -1, depth + 1, out);
-    lua_pop(L, 1);
-    out += (k + 1 < keys.size() ? ",\n" : "\n");
-  }
-  out += pad_end + "}";
-}
-
 int l_write_json(lua_State* L) {
   std::string path = luaL_checkstring(L, 1);
   luaL_checkany(L, 2);
-  std::string text;
-  json_value(L, 2, 0, text);
-  text += "\n";
-  write_file(L, path, text);
+  write_file(L, path, lua_to_json(L, 2) + "\n");
   return 0;
 }
 
 int l_read_json(lua_State* L) {
   std::string path = checked_path(L, luaL_checkstring(L, 1), Access::Read);
-  push_yaml_file(L, path);
+  push_json_file(L, path);
   return 1;
 }
 
@@ -465,8 +400,9 @@ int l_plot(lua_State* L) {
     raise(L, 2, "plot: gnuplot could not write " + file + ":\n" + said);
   if (!said.empty()) {
     // Warnings (an empty range, say) are worth seeing.
-    std::fprintf(stderr, "plot %s: gnuplot: %s", file.c_str(), said.c_str());
-    if (said.back() != '\n') std::fprintf(stderr, "\n");
+    std::string text = said;
+    while (!text.empty() && text.back() == '\n') text.pop_back();
+    log_message(LogLevel::Warning, "plot " + file, "gnuplot: " + text);
   }
   return 0;
 }

@@ -220,7 +220,7 @@ std::string tail_of(const std::string& path, size_t max_chars) {
 void push_summary_file(lua_State* L, const std::string& dir) {
   std::string f = dir + "/summary.json";
   std::error_code ec;
-  if (fs::is_regular_file(f, ec)) push_yaml_file(L, f, true);
+  if (fs::is_regular_file(f, ec)) push_json_file(L, f, true);
   else lua_newtable(L);
 }
 

@@ -14,6 +14,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "scincus/number_text.h"
 #include "internal.h"
 
 namespace fs = std::filesystem;
@@ -126,16 +127,7 @@ void remove_tree(const std::string& dir) {
 
 // ---------------------------------------------------------------- numbers
 
-std::string format_number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[40];
-  for (int prec = 15; prec <= 17; ++prec) {
-    std::snprintf(buf, sizeof buf, "%.*g", prec, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
+std::string format_number(double v) { return shortest_number_text(v); }
 
 static bool parse_double(const std::string& s, double& out) {
   if (s.empty()) return false;

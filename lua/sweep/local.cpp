@@ -16,6 +16,7 @@
 #include <fstream>
 #include <thread>
 
+#include "scincus/log.h"
 #include "scene_object.h"
 #include "sweep.h"
 
@@ -89,8 +90,10 @@ double child_sim_time(const std::string& dir) {
   return latest;
 }
 
-// One line, rewritten in place: runs done, the running ones' progress, ETA.
-void progress_line(int done, int total, const std::vector<double>& running_fraction, int failed, double elapsed) {
+// Runs done, the running ones' progress, ETA: in place on a terminal, a
+// heartbeat line in a log (scincus/log.h).
+std::string progress_text(int done, int total, const std::vector<double>& running_fraction, int failed,
+                          double elapsed) {
   double work = done;
   std::string running;
   for (double f : running_fraction) {
@@ -99,12 +102,17 @@ void progress_line(int done, int total, const std::vector<double>& running_fract
     std::snprintf(buf, sizeof buf, "%s%.0f%%", running.empty() ? "" : " ", 100.0 * f);
     running += buf;
   }
-  std::fprintf(stderr, "\rsweep: %d/%d done, %d failed", done, total, failed);
-  if (!running.empty()) std::fprintf(stderr, ", running [%s]", running.c_str());
-  std::fprintf(stderr, ", %.0f s elapsed", elapsed);
-  if (work > 0.02 && done < total) std::fprintf(stderr, ", ETA %.0f s", elapsed / work * (total - work));
-  std::fprintf(stderr, "\033[K");
-  std::fflush(stderr);
+  char line[256];
+  std::snprintf(line, sizeof line, "%d/%d done, %d failed", done, total, failed);
+  std::string text = line;
+  if (!running.empty()) text += ", running [" + running + "]";
+  std::snprintf(line, sizeof line, ", %.0f s elapsed", elapsed);
+  text += line;
+  if (work > 0.02 && done < total) {
+    std::snprintf(line, sizeof line, ", ETA %.0f s", elapsed / work * (total - work));
+    text += line;
+  }
+  return text;
 }
 
 // scincus.sweep(scene, sets, {jobs=, out=, threads=, check=, series=, quiet=, in_process=,
@@ -202,8 +210,9 @@ int l_sweep(lua_State* L) {
   if (in_process) {
     // Lua plugins live in this script's Lua state: one run after another, here.
     if (lua_plugin && jobs_given && jobs > 1 && !quiet)
-      std::fprintf(stderr, "sweep: the scene uses a plugin written in Lua: its %d runs go one after another in "
-                           "this process (jobs = %d ignored)\n", n, jobs);
+      log_format(LogLevel::Info, "sweep",
+                 "the scene uses a plugin written in Lua: its %d runs go one after another in this process "
+                 "(jobs = %d ignored)", n, jobs);
     for (int i = 1; i <= n; ++i) {
       RunRequest req;
       std::string d = run_dir(i);
@@ -233,9 +242,9 @@ int l_sweep(lua_State* L) {
     std::vector<Child> children(static_cast<size_t>(n));
     std::vector<size_t> running;
     int next = 0, done = 0, failed = 0;
-    bool show = !quiet && isatty(STDERR_FILENO);
+    std::unique_ptr<ProgressLine> progress;
+    if (!quiet) progress = std::make_unique<ProgressLine>("sweep");
     auto start = Clock::now();
-    auto last_shown = start - std::chrono::seconds(1);
     while (done < n) {
       while (static_cast<int>(running.size()) < jobs && next < n) {
         Child& c = children[static_cast<size_t>(next)];
@@ -290,23 +299,26 @@ int l_sweep(lua_State* L) {
           waitpid(children[k].pid, &st, 0);
           unregister_child(children[k].pid);
         }
-        if (show) std::fprintf(stderr, "\n");
+        progress.reset();
         if (temp) remove_tree(root);
         raise_wall_limit(L);
       }
-      auto now = Clock::now();
-      if (show && (any || now - last_shown > std::chrono::milliseconds(500))) {
-        std::vector<double> fractions;
-        for (size_t k : running) {
-          double d = durations[k];
-          fractions.push_back(d > 0 ? std::min(1.0, child_sim_time(children[k].dir) / d) : 0.0);
-        }
-        progress_line(done, n, fractions, failed, std::chrono::duration<double>(now - start).count());
-        last_shown = now;
+      if (progress) {
+        progress->update(
+            [&] {
+              std::vector<double> fractions;
+              for (size_t k : running) {
+                double d = durations[k];
+                fractions.push_back(d > 0 ? std::min(1.0, child_sim_time(children[k].dir) / d) : 0.0);
+              }
+              return progress_text(done, n, fractions, failed,
+                                   std::chrono::duration<double>(Clock::now() - start).count());
+            },
+            any && done == n);
       }
       if (!any && done < n) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    if (show) std::fprintf(stderr, "\n");
+    progress.reset();
     for (int i = 1; i <= n; ++i) {
       const Child& c = children[static_cast<size_t>(i - 1)];
       lua_createtable(L, 0, 7);

@@ -36,6 +36,9 @@
 
 #include "sweep.h"
 #include "scincus/error.h"
+#include "scincus/log.h"
+
+#include <nlohmann/json.hpp>
 
 
 namespace fs = std::filesystem;
@@ -229,12 +232,12 @@ bool file_exists(const std::string& path) {
   return fs::is_regular_file(path, ec);
 }
 
-// The status field of DIR/summary.json ("" when there is none).
+// The status field of DIR/summary.json ("" when there is none or it does not parse).
 std::string summary_status(const std::string& dir) {
-  static const std::regex status_re("\"status\"\\s*:\\s*\"([a-z]+)\"");
-  std::string text = read_text_file(dir + "/summary.json");
-  std::smatch m;
-  return std::regex_search(text, m, status_re) ? m[1].str() : "";
+  const nlohmann::json summary = nlohmann::json::parse(read_text_file(dir + "/summary.json"), nullptr, false);
+  if (!summary.is_object()) return "";
+  const auto status = summary.find("status");
+  return status != summary.end() && status->is_string() ? status->get<std::string>() : "";
 }
 
 bool finished(const std::string& dir) { return summary_status(dir) == "ok"; }
@@ -351,7 +354,8 @@ std::string sweep_script(const Layout& lay, const SlurmOptions& o, const std::ve
   s += "scincus=" + shell_quote(lay.exe) + "\n";
   s += "run=$(printf '%s/run_%03d' " + shell_quote(lay.root) + " \"$SLURM_ARRAY_TASK_ID\")\n";
   s += "echo \"task $SLURM_ARRAY_TASK_ID (job $SLURM_JOB_ID) on $(hostname) at $(date '+%F %T'): $run\"\n";
-  s += "if grep -qs '\"status\": \"ok\"' \"$run/summary.json\"; then echo 'finished earlier'; exit 0; fi\n";
+  s += "# DIR/status is the run's summary status alone (ok, failed, interrupted, running).\n";
+  s += "if [ \"$(cat \"$run/status\" 2>/dev/null)\" = ok ]; then echo 'finished earlier'; exit 0; fi\n";
   s += "rm -f \"$run/exit_code\"\n";
   s += "# Slurm's SIGTERM (time limit, scancel) reaches scincus, which writes a final\n";
   s += "# checkpoint where the scene allows one and exits 3; this shell waits for it.\n";
@@ -405,7 +409,7 @@ std::string prepare_script(const Layout& lay, const SlurmOptions& o, const std::
   s += "  code=$?\n";
   s += "  rm -f \"$out/checkpoint.bin\"\n";
   s += "  # Exit 3 with status \"interrupted\" is the stop asked for.\n";
-  s += "  if [ \"$code\" -ne 0 ] && ! grep -qs '\"status\": \"interrupted\"' \"$out/summary.json\"; then\n";
+  s += "  if [ \"$code\" -ne 0 ] && [ \"$(cat \"$out/status\" 2>/dev/null)\" != interrupted ]; then\n";
   s += "    echo \"preparation for $run failed (exit code $code)\"; status=1\n";
   s += "  fi\n";
   s += "done\n";
@@ -541,8 +545,8 @@ void sleep_checking_wall(lua_State* L, double seconds, const std::string& job) {
   const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
   while (Clock::now() < until) {
     if (ctx.has_deadline && Clock::now() > ctx.deadline) {
-      std::fprintf(stderr, "\nsweep: stopped waiting; Slurm job %s goes on (call the sweep again to gather it)\n",
-                   job.c_str());
+      log_message(LogLevel::Warning, "sweep",
+                  "stopped waiting; Slurm job " + job + " goes on (call the sweep again to gather it)");
       raise_wall_limit(L);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -553,7 +557,10 @@ void sleep_checking_wall(lua_State* L, double seconds, const std::string& job) {
 // progress; raises when the preparation failed (the array then never starts).
 void wait_for(lua_State* L, const SlurmTools& tools, const JobRecord& job, const std::vector<int>& submitted,
               const Layout& lay, const SlurmOptions& o, bool quiet) {
-  const bool tty = isatty(STDERR_FILENO);
+  // In a log a line for each change of the counts; on a terminal one line in place.
+  const bool tty = stderr_is_terminal();
+  std::unique_ptr<ProgressLine> progress;
+  if (!quiet) progress = std::make_unique<ProgressLine>("sweep");
   const auto start = Clock::now();
   std::string last_line;
   int squeue_failures = 0;
@@ -580,7 +587,7 @@ void wait_for(lua_State* L, const SlurmTools& tools, const JobRecord& job, const
     }
     if (never && prep.empty()) {
       run_program({tools.scancel, job.array});
-      if (!quiet && tty) std::fprintf(stderr, "\n");
+      progress.reset();
       raise(L, 2, "sweep: the preparation job " + job.prepare + " failed, so the runs were cancelled; its log " +
                       lay.slurm_dir + "/prepare.out ends:\n" + tail_of(lay.slurm_dir + "/prepare.out"));
     }
@@ -590,24 +597,21 @@ void wait_for(lua_State* L, const SlurmTools& tools, const JobRecord& job, const
     for (const auto& e : tasks) active.insert(e.task);
     for (int i : submitted)
       if (!active.count(i) && !finished(sweep_run_dir(lay.root, i))) ++failed;
-    if (!quiet) {
+    if (progress) {
       char line[256];
-      std::snprintf(line, sizeof line, "sweep (Slurm job %s): %s%d/%zu done, %d failed, %d running, %d pending",
+      std::snprintf(line, sizeof line, "Slurm job %s: %s%d/%zu done, %d failed, %d running, %d pending",
                     job.array.c_str(), prep.empty() ? "" : "preparing, ", done, submitted.size(), failed, running,
                     pending);
-      const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-      if (tty) {
-        std::fprintf(stderr, "\r%s, %.0f s elapsed\033[K", line, elapsed);
-      } else if (line != last_line) {
-        std::fprintf(stderr, "%s, %.0f s elapsed\n", line, elapsed);
-      }
-      std::fflush(stderr);
+      char elapsed[48];
+      std::snprintf(elapsed, sizeof elapsed, ", %.0f s elapsed",
+                    std::chrono::duration<double>(Clock::now() - start).count());
+      if (!tty && line != last_line) log_message(LogLevel::Info, "sweep", std::string(line) + elapsed);
+      else progress->update([&] { return std::string(line) + elapsed; });
       last_line = line;
     }
     if (tasks.empty() && prep.empty()) break;
     sleep_checking_wall(L, o.poll_s, job.array);
   }
-  if (!quiet && tty) std::fprintf(stderr, "\n");
 }
 
 // ---------------------------------------------------------------- results
@@ -794,15 +798,15 @@ void sweep_on_slurm(lua_State* L, const SweepPlan& plan) {
   std::vector<int> submitted;
   if (active) {
     if (!plan.quiet)
-      std::fprintf(stderr, "sweep: Slurm job %s of an earlier call is still queued or running: waiting for it\n",
-                   job.array.c_str());
+      log_format(LogLevel::Info, "sweep", "Slurm job %s of an earlier call is still queued or running: waiting for it",
+                 job.array.c_str());
     submitted = job.tasks;
   } else if (!unfinished.empty()) {
     std::string why_not;
     const bool can_checkpoint = checkpointable(plan.resolved, ctx.registry, &why_not);
-    if (o.checkpoint_every_s > 0 && !can_checkpoint && !plan.quiet)
-      std::fprintf(stderr, "sweep: checkpoint_every ignored: %s (a stopped run starts again from the beginning)\n",
-                   why_not.c_str());
+    if (o.checkpoint_every_s > 0 && !can_checkpoint)
+      log_format(LogLevel::Warning, "sweep", "checkpoint_every ignored: %s (a stopped run starts again from the beginning)",
+                 why_not.c_str());
     // One preparation per distinct bed, before the array.
     std::vector<int> to_prepare;
     bool prepare = o.prepare == "yes";
@@ -830,12 +834,12 @@ void sweep_on_slurm(lua_State* L, const SweepPlan& plan) {
     write_file(L, record_path, job_record_text(job));
     submitted = unfinished;
     if (!plan.quiet)
-      std::fprintf(stderr, "sweep: %zu of %d runs submitted as Slurm job %s (array %s)%s; script %s\n",
+      log_format(LogLevel::Info, "sweep", "%zu of %d runs submitted as Slurm job %s (array %s)%s; script %s",
                    unfinished.size(), n, job.array.c_str(), array_spec(unfinished).c_str(),
                    job.prepare.empty() ? "" : (", after preparation job " + job.prepare).c_str(),
                    script_path.c_str());
   } else if (!plan.quiet) {
-    std::fprintf(stderr, "sweep: all %d runs finished earlier (%s): nothing to submit\n", n, plan.out.c_str());
+    log_format(LogLevel::Info, "sweep", "all %d runs finished earlier (%s): nothing to submit", n, plan.out.c_str());
   }
 
   if (!o.wait) {

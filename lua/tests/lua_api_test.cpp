@@ -186,7 +186,36 @@ print("OK")
   EXPECT_NE(r.output.find("FIT 1.940000 1.150000 0.090554 0.995661"), std::string::npos) << r.output;
   std::string csv = read_text(dir + "/t.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "f,n,name,ok,v");
-  EXPECT_NE(csv.find("0.1,7,\"a, \"\"quoted\"\" name\",true,0.3333333333333333\n1e-300,-1,plain,false,-25000000000\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("0.1,7,\"a, \"\"quoted\"\" name\",true,0.3333333333333333\n1e-300,-1,plain,false,-2.5e+10\n"), std::string::npos) << csv;
+}
+
+// JSON is read as JSON (not as YAML): a key given twice, an unquoted key and
+// YAML's bare `on` are errors naming the file; numbers are written as the
+// shortest text that reads back exactly.
+TEST_F(LuaApi, JsonIsStrictAndNumbersAreShortest) {
+  scincus::test::write_text(dir + "/dup.json", "{\"a\": 1, \"b\": {\"c\": 2, \"c\": 3}}\n");
+  scincus::test::write_text(dir + "/unquoted.json", "{a: 1}\n");
+  scincus::test::write_text(dir + "/on.json", "{\"flag\": on}\n");
+  CommandResult r = script("json.lua", R"LUA(
+for _, name in ipairs({"dup.json", "unquoted.json", "on.json"}) do
+  local ok, err = pcall(scincus.read_json, name)
+  assert(not ok, name .. " was accepted")
+  print("REFUSED", err)
+end
+scincus.write_json("n.json", {mu_pp = 0.08, wall_s = 1.155881836, third = 1/3, tiny = 1e-5, count = 3})
+local back = scincus.read_json("n.json")
+assert(back.mu_pp == 0.08 and back.third == 1/3 and back.tiny == 1e-5 and math.type(back.count) == "integer")
+print("OK")
+)LUA");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("dup.json: not valid JSON: the key \"c\" appears twice"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("unquoted.json: not valid JSON"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("on.json: not valid JSON"), std::string::npos) << r.output;
+  const std::string text = read_text(dir + "/n.json");
+  EXPECT_NE(text.find("\"mu_pp\": 0.08,"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"wall_s\": 1.155881836"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"third\": 0.3333333333333333,"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"tiny\": 1e-05"), std::string::npos) << text;
 }
 
 // Width and height from a PNG's IHDR chunk.

@@ -56,6 +56,9 @@ struct SCINCUS_API ResolvedScene {
   std::string resolved_yaml;                 // scene.resolved.yaml text
 };
 
+/// The `world:` section's keys (dt_s, duration_s, ...), for references and tools.
+SCINCUS_API std::vector<ParamDecl> world_param_decls();
+
 /// Validates; throws InputError naming file:line:column and the dotted key.
 SCINCUS_API ResolvedScene resolve_scene(const Scene& scene, const Registry& registry);
 

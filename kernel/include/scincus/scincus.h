@@ -3,6 +3,7 @@
 #include "scincus/body.h"
 #include "scincus/error.h"
 #include "scincus/files.h"
+#include "scincus/log.h"
 #include "scincus/math.h"
 #include "scincus/param.h"
 #include "scincus/plugin.h"

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scincus/body.h"
+#include "scincus/log.h"
 #include "scincus/math.h"
 #include "scincus/series.h"
 #include "scincus/state.h"
@@ -111,9 +112,10 @@ class SCINCUS_API World {
   template <class T>
   T* find_service() const { return static_cast<T*>(find_service_named(T::kServiceName)); }
 
-  /// A line for the user on stderr, "SOURCE: TEXT" (warnings "SOURCE:
-  /// warning: TEXT"); LogLevel::Info is silent under --quiet, warnings never are.
-  enum class LogLevel { Info, Warning };
+  /// A line for the user through the logger (scincus/log.h): "SOURCE: TEXT"
+  /// (warnings "SOURCE: warning: TEXT"); Info is silent under --quiet or a
+  /// quiet run (RunOptions::quiet), warnings never are.
+  using LogLevel = scincus::LogLevel;
   void log(LogLevel level, const std::string& source, const std::string& text) const;
   bool quiet() const;
   void set_quiet(bool quiet);

@@ -10,4 +10,4 @@ target_compile_options(scincus_dem_engine INTERFACE -O3 -fno-math-errno
   $<$<BOOL:${SCINCUS_DEM_NATIVE}>:-march=native>)
 install(DIRECTORY include/scincus DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-scincus_add_plugin(dem SOURCES dem.cpp LIBRARIES scincus_dem_engine scincus_locomotion)
+scincus_add_plugin(dem SOURCES dem.cpp LIBRARIES scincus_dem_engine scincus_locomotion scincus_interop)

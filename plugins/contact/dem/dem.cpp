@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <scincus/locomotion/swim.h>
 #include <scincus/scincus.h>
@@ -17,6 +16,8 @@
 #include "scincus/dem/body_shell.h"
 #include "scincus/dem/engine.h"  // geometry helpers (detail::shape_distance)
 #include "scincus/dem/types.h"
+#include "scincus/interop/lammps_dump.h"
+#include "scincus/interop/vtk_series.h"
 
 namespace scincus::contact {
 
@@ -184,6 +185,9 @@ class Dem : public ContactPlugin {
     body_loads_.handles = &handles_;
     world.offer_service(&body_loads_, instance_name);
     snapshot_every_ = p_.real("snapshot_interval_s");
+    const std::string& format = p_.choice("snapshot_format");
+    snapshot_vtk_ = format != "lammps_dump";
+    snapshot_dump_ = format != "vtk";
     if (snapshot_every_ > 0 && !world.resuming()) write_snapshot(world);
     // Checked here, on the starting state, so that a resumed run (whose
     // particles move faster mid-run) passes the same check as its start.
@@ -254,6 +258,9 @@ class Dem : public ContactPlugin {
     collect_bodies(world);
     apply_inset(world.time_s());
     engine_->set_bodies(bodies_);
+    // The state at t, before this step moves it: particles and the World's
+    // bodies are then at the same instant.
+    if (snapshot_due(world)) write_snapshot(world);
     engine_->run(substeps_);
     const auto& loads = engine_->body_loads();
     for (std::size_t k = 0; k < loads.size(); ++k) {
@@ -263,7 +270,6 @@ class Dem : public ContactPlugin {
       world.add_torque(h, Vec3(loads[k].torque[0], loads[k].torque[1], loads[k].torque[2]));
     }
     update_view();
-    if (snapshot_every_ > 0 && world.time_s() + world.dt_s() >= next_snapshot_ - 1e-12) write_snapshot(world);
   }
 
   long long particle_count() const override { return engine_ ? engine_->count() : 0; }
@@ -276,7 +282,18 @@ class Dem : public ContactPlugin {
     s.set("dem_pairs_per_particle", engine_->count() ? static_cast<double>(st.pairs) / engine_->count() : 0.0);
     s.set("dem_bytes_per_particle", engine_->count() ? static_cast<double>(st.bytes) / engine_->count() : 0.0);
     s.set("dem_kinetic_energy_J", st.kinetic_J);
-    if (p_.boolean("snapshot_final")) write_snapshot(world, true);
+    // The end state: a periodic frame due now (no step follows to write it),
+    // or the final one asked for.
+    if (snapshot_due(world) || (p_.boolean("snapshot_final") && !(last_snapshot_time_s_ == world.time_s())))
+      write_snapshot(world);
+    if (snapshot_index_ > 0 && (vtk_series_ || dump_)) {
+      std::string where;
+      if (vtk_series_) where += " " + vtk_series_->particles_pvd() + " (particles, ParaView)";
+      if (vtk_series_ && !handles_.empty()) where += ", " + vtk_series_->bodies_pvd() + " (bodies)";
+      if (dump_) where += std::string(vtk_series_ ? "," : "") + " " + dump_path_ + " (LAMMPS dump, OVITO)";
+      world.log(World::LogLevel::Info, instance_name,
+                "snapshots: " + std::to_string(snapshot_index_) + " frames in" + where);
+    }
   }
 
  private:
@@ -595,40 +612,110 @@ class Dem : public ContactPlugin {
     view_.packing_fraction = rep_.packing_fraction;
   }
 
-  void write_snapshot(World& world, bool final_one = false) {
-    next_snapshot_ = (std::floor(world.time_s() / snapshot_every_ + 1e-9) + 1) * snapshot_every_;
-    if (world.output_dir().empty()) return;
-    char name[64];
-    if (final_one) std::snprintf(name, sizeof name, "vtk/%s_final.vtp", instance_name.c_str());
-    else std::snprintf(name, sizeof name, "vtk/%s_%06d.vtp", instance_name.c_str(), snapshot_index_++);
-    write_vtp(world.output_path(name), world.time_s());
+  bool snapshot_due(const World& world) const {
+    return snapshot_every_ > 0 && world.time_s() >= next_snapshot_ - 0.5 * world.dt_s();
   }
 
-  void write_vtp(const std::string& path, double t) const {
+  // One frame of the state now: particles (with their contact forces and
+  // counts, computed for it) and the World's bodies, as VTK files and/or a
+  // LAMMPS dump frame (interop/README.md).
+  void write_snapshot(World& world) {
+    const double t = world.time_s();
+    if (snapshot_every_ > 0)  // the next multiple of the interval (t is the step nearest to this one)
+      next_snapshot_ = (std::floor(t / snapshot_every_ + 0.5) + 1) * snapshot_every_;
+    last_snapshot_time_s_ = t;
+    if (world.output_dir().empty()) return;
+    try {
+      open_snapshot_writers(world);
+      const interop::ParticleFrame frame = particle_frame(t);
+      if (vtk_series_) vtk_series_->write(frame, body_geometry(world));
+      if (dump_) {
+        interop::DumpBox box;
+        const dem::Container& c = cfg_container_;
+        const bool wall_lo[3] = {c.side_x, c.side_y, c.floor}, wall_hi[3] = {c.side_x, c.side_y, c.lid};
+        for (int k = 0; k < 3; ++k) {
+          box.lo[k] = c.lo[k];
+          box.hi[k] = c.hi[k];
+          box.wall_lo[k] = wall_lo[k];
+          box.wall_hi[k] = wall_hi[k];
+        }
+        dump_->write(frame, &box);
+      }
+    } catch (const std::runtime_error& e) {
+      throw SimulationError(std::string("dem: snapshot: ") + e.what());
+    }
+    ++snapshot_index_;
+  }
+
+  // On the first frame written: a resumed run keeps the frames its
+  // checkpoint had (snapshot_index_ of them) and writes over what followed.
+  void open_snapshot_writers(World& world) {
+    if (snapshot_vtk_ && !vtk_series_) {
+      const std::string pvd = world.output_path("vtk/" + instance_name + ".pvd");
+      vtk_series_ = std::make_unique<interop::VtkSeriesWriter>(pvd.substr(0, pvd.rfind('/')), instance_name);
+      vtk_series_->resume(snapshot_index_);
+    }
+    if (snapshot_dump_ && !dump_) {
+      dump_path_ = world.output_path("dump/" + instance_name + ".lammpstrj");
+      dump_ = std::make_unique<interop::LammpsDumpWriter>();
+      dump_->open(dump_path_, snapshot_index_);
+    }
+  }
+
+  // Particles in id order when the ids are 0..n-1 (frames then line up
+  // particle by particle), else in memory order.
+  interop::ParticleFrame particle_frame(double t) const {
     const BedView v = engine_->view();
-    std::ofstream o(path);
-    if (!o) throw SimulationError("dem: cannot write snapshot " + path);
-    o.precision(9);
-    o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      << "<PolyData>\n<FieldData><DataArray type=\"Float64\" Name=\"TIME\" NumberOfTuples=\"1\" format=\"ascii\">"
-      << t << "</DataArray></FieldData>\n"
-      << "<Piece NumberOfPoints=\"" << v.count << "\" NumberOfVerts=\"" << v.count << "\">\n"
-      << "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-    for (int i = 0; i < v.count; ++i) o << v.x[i] << ' ' << v.y[i] << ' ' << v.z[i] << '\n';
-    o << "</DataArray></Points>\n<PointData Scalars=\"radius\">\n"
-      << "<DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n";
-    for (int i = 0; i < v.count; ++i) o << v.radius[i] << '\n';
-    o << "</DataArray>\n<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-    for (int i = 0; i < v.count; ++i) o << v.vx[i] << ' ' << v.vy[i] << ' ' << v.vz[i] << '\n';
-    o << "</DataArray>\n<DataArray type=\"Float64\" Name=\"angular_velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-    for (int i = 0; i < v.count; ++i) o << v.wx[i] << ' ' << v.wy[i] << ' ' << v.wz[i] << '\n';
-    o << "</DataArray>\n<DataArray type=\"Int32\" Name=\"id\" format=\"ascii\">\n";
-    for (int i = 0; i < v.count; ++i) o << v.id[i] << '\n';
-    o << "</DataArray>\n</PointData>\n<Verts>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n";
-    for (int i = 0; i < v.count; ++i) o << i << '\n';
-    o << "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n";
-    for (int i = 0; i < v.count; ++i) o << i + 1 << '\n';
-    o << "</DataArray>\n</Verts>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+    const dem::ParticleContacts c = engine_->particle_contacts();
+    const int n = v.count;
+    interop::ParticleFrame f;
+    f.time_s = t;
+    for (auto* a : {&f.x, &f.y, &f.z, &f.radius, &f.vx, &f.vy, &f.vz, &f.wx, &f.wy, &f.wz, &f.fx, &f.fy, &f.fz})
+      a->resize(n);
+    f.id.resize(n);
+    f.contact_count.resize(n);
+    std::vector<char> seen(n, 0);
+    bool permutation = true;
+    for (int i = 0; i < n && permutation; ++i) {
+      const std::int32_t k = v.id[i];
+      permutation = k >= 0 && k < n && !seen[k];
+      if (permutation) seen[k] = 1;
+    }
+    for (int i = 0; i < n; ++i) {
+      const int k = permutation ? v.id[i] : i;
+      f.x[k] = v.x[i]; f.y[k] = v.y[i]; f.z[k] = v.z[i]; f.radius[k] = v.radius[i];
+      f.vx[k] = v.vx[i]; f.vy[k] = v.vy[i]; f.vz[k] = v.vz[i];
+      f.wx[k] = v.wx[i]; f.wy[k] = v.wy[i]; f.wz[k] = v.wz[i];
+      f.fx[k] = c.fx[i]; f.fy[k] = c.fy[i]; f.fz[k] = c.fz[i];
+      f.id[k] = v.id[i];
+      f.contact_count[k] = c.count[i];
+    }
+    return f;
+  }
+
+  static std::vector<interop::BodyGeometry> body_geometry(const World& world) {
+    std::vector<interop::BodyGeometry> out;
+    for (int b = 0; b < world.body_count(); ++b) {
+      const BodyDesc& d = world.body_desc(world.body(b));
+      const Pose pose = world.body_pose(world.body(b));
+      interop::BodyGeometry g;
+      g.name = d.name;
+      g.shape = static_cast<interop::BodyShape>(static_cast<int>(d.shape.kind));
+      g.radius_m = d.shape.radius_m;
+      for (int k = 0; k < 3; ++k) {
+        g.half_extents_m[k] = d.shape.half_extents_m[k];
+        g.position_m[k] = pose.position_m[k];
+      }
+      g.length_m = d.shape.length_m;
+      g.width_m = d.shape.width_m;
+      g.height_m = d.shape.height_m;
+      g.orientation_wxyz[0] = pose.orientation.w();
+      g.orientation_wxyz[1] = pose.orientation.x();
+      g.orientation_wxyz[2] = pose.orientation.y();
+      g.orientation_wxyz[3] = pose.orientation.z();
+      out.push_back(g);
+    }
+    return out;
   }
 
   ParamSet p_;
@@ -653,8 +740,13 @@ class Dem : public ContactPlugin {
   Summary* summary_ = nullptr;
   double stable_dt_s_ = 0;
   long long rebuilds_at_start_ = 0;
-  double snapshot_every_ = 0, next_snapshot_ = 0;
+  // snapshots (snapshot_index_: frames written, next_snapshot_: when the next is due)
+  double snapshot_every_ = 0, next_snapshot_ = 0, last_snapshot_time_s_ = NAN;
   int snapshot_index_ = 0;
+  bool snapshot_vtk_ = true, snapshot_dump_ = false;
+  std::unique_ptr<interop::VtkSeriesWriter> vtk_series_;
+  std::unique_ptr<interop::LammpsDumpWriter> dump_;
+  std::string dump_path_;
 };
 
 }  // namespace scincus::contact
@@ -712,8 +804,14 @@ SCINCUS_PLUGIN_LIBRARY(dem) {
                        "when the scene has a gait (a robot relaxing before it swims), else remove"),
           real_param("grow_s", 0.025, "s", "insertion: grow: time over which the bodies grow to their size (before "
                                            "the gait starts)").above(0),
-          real_param("snapshot_interval_s", 0, "s", "write vtk/<name>_NNNNNN.vtp every interval (0: never)").at_least(0),
-          bool_param("snapshot_final", false, "write vtk/<name>_final.vtp at the end"),
+          real_param("snapshot_interval_s", 0, "s",
+                     "a snapshot of particles and bodies every interval (0: never): vtk/<name>.pvd (ParaView) and/or "
+                     "dump/<name>.lammpstrj (OVITO), see snapshot_format")
+              .at_least(0),
+          bool_param("snapshot_final", false, "a snapshot of the end state too"),
+          choice_param("snapshot_format", "vtk", {"vtk", "lammps_dump", "both"},
+                       "snapshots as VTK (binary .vtp per frame, particles and bodies, with a .pvd collection each) "
+                       "and/or a LAMMPS text dump (one file, a frame appended per snapshot)"),
       },
       [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<contact::Dem>(p); }});
 }

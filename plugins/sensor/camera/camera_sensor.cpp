@@ -54,7 +54,7 @@ class Camera : public SensorPlugin {
     if (!renderer_) return;
     Summary& s = world.summary();
     std::string why;
-    if (video_.is_open() && !video_.close(&why)) std::fprintf(stderr, "camera: %s\n", why.c_str());
+    if (video_.is_open() && !video_.close(&why)) world.log(World::LogLevel::Warning, "camera", why);
     const std::string key = instance_name;
     s.set(key + "_frames", static_cast<long long>(frames_));
     if (!video_path_.empty()) s.set(key + "_video", video_path_);

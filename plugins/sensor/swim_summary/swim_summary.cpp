@@ -103,7 +103,7 @@ class SwimSummary : public SensorPlugin {
     out.set("wave_efficiency_per_cycle", eta_cycle);
     out.set("forward_speed_se_m_s", mean_and_standard_error(v_cycle).se);
     out.set("wave_efficiency_se", mean_and_standard_error(eta_cycle).se);
-    if (walls_) report_clearance(out);
+    if (walls_) report_clearance(world, out);
   }
 
   void save_state(StateWriter& out) const override {
@@ -161,7 +161,7 @@ class SwimSummary : public SensorPlugin {
     }
   }
 
-  void report_clearance(Summary& out) const {
+  void report_clearance(const World& world, Summary& out) const {
     const double gap = clearance_.min_m(), pd = walls_->mean_diameter_m;
     if (!std::isfinite(gap)) return;  // no wall is on, or nothing was sampled
     std::vector<double> by_wall(clearance_.gap_m, clearance_.gap_m + WallClearance::kWalls);
@@ -172,13 +172,13 @@ class SwimSummary : public SensorPlugin {
     if (gap < kWarnPd * pd) {
       char msg[320];
       std::snprintf(msg, sizeof msg,
-                    "swim_summary: the robot came within %.3g m (%.2g bead diameters) of the container's %s wall "
+                    "the robot came within %.3g m (%.2g bead diameters) of the container's %s wall "
                     "(segment %d at t = %.4g s): under %g bead diameters the wall shapes the medium's response "
                     "(enlarge contacts.dem.container or move the robot)",
                     gap, gap / pd, WallClearance::name(clearance_.closest()), clearance_segment_ + 1, clearance_t_s_,
                     kWarnPd);
-      std::fprintf(stderr, "warning: %s\n", msg);
-      out.add_warning(msg);
+      world.log(World::LogLevel::Warning, "swim_summary", msg);
+      out.add_warning(std::string("swim_summary: ") + msg);
     }
   }
 

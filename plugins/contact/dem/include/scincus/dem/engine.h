@@ -355,6 +355,212 @@ class Engine final : public EngineBase {
     return v;
   }
 
+  ParticleContacts particle_contacts() const override {
+    ParticleContacts out;
+    const int n = n_;
+    out.fx.assign(n, 0.0);
+    out.fy.assign(n, 0.0);
+    out.fz.assign(n, 0.0);
+    out.count.assign(n, 0);
+    if (n == 0) return out;
+    auto add = [&](int i, const double F[3], double sign) {
+      out.fx[i] += sign * F[0];
+      out.fy[i] += sign * F[1];
+      out.fz[i] += sign * F[2];
+      ++out.count[i];
+    };
+    const double rho43pi = cfg_.density * (4.0 / 3.0) * M_PI;
+    // History model: the pair springs by the pair's ids (smaller first, xi of
+    // that particle relative to the other), as the last step left them.
+    std::vector<PairXi> springs;
+    const auto by_ids = [](const PairXi& a, const PairXi& b) { return a.a < b.a || (a.a == b.a && a.b < b.b); };
+    if (history_) {
+      if (carry_pending_) springs = carry_;  // loaded from a checkpoint, not in a list yet
+      else for_each_pair_xi([&](const PairXi& e) { springs.push_back(e); });
+      std::sort(springs.begin(), springs.end(), by_ids);
+    }
+
+    // Pairs: a grid of the current positions (the neighbour list may be
+    // stale: built at other positions, or not yet built), cells at least one
+    // largest diameter wide so that touching particles are in adjacent cells.
+    const double cell = std::max(2 * rmax_, 1e-9), inv = 1.0 / cell;
+    double lo[3], hi[3];
+    for (int k = 0; k < 3; ++k) { lo[k] = std::numeric_limits<double>::infinity(); hi[k] = -lo[k]; }
+    for (int i = 0; i < n; ++i) {
+      lo[0] = std::min(lo[0], x_[i]); hi[0] = std::max(hi[0], x_[i]);
+      lo[1] = std::min(lo[1], y_[i]); hi[1] = std::max(hi[1], y_[i]);
+      lo[2] = std::min(lo[2], z_[i]); hi[2] = std::max(hi[2], z_[i]);
+    }
+    int nc[3];
+    for (int k = 0; k < 3; ++k) {
+      if (!(hi[k] >= lo[k])) { lo[k] = 0; hi[k] = 0; }
+      nc[k] = static_cast<int>(std::min((hi[k] - lo[k]) * inv, 1e6)) + 1;
+    }
+    // bounded cell count; particles beyond the last cell are clamped into it
+    // (pairs within one cell of each other stay so)
+    while (static_cast<double>(nc[0]) * nc[1] * nc[2] > std::max(64.0, 4.0 * n)) {
+      int k = 0;
+      for (int a = 1; a < 3; ++a) if (nc[a] > nc[k]) k = a;
+      nc[k] = std::max(1, nc[k] / 2);
+    }
+    auto coord = [&](double v, int k) {
+      const double c = std::floor((v - lo[k]) * inv);
+      return c > 0 ? static_cast<int>(std::min(c, static_cast<double>(nc[k] - 1))) : 0;
+    };
+    const std::size_t ncell = static_cast<std::size_t>(nc[0]) * nc[1] * nc[2];
+    std::vector<std::int32_t> start(ncell + 1, 0), order(n), cellof(n);
+    for (int i = 0; i < n; ++i) {
+      cellof[i] = (coord(x_[i], 0) * nc[1] + coord(y_[i], 1)) * nc[2] + coord(z_[i], 2);
+      ++start[cellof[i] + 1];
+    }
+    for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
+    {
+      std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
+      for (int i = 0; i < n; ++i) order[fill[cellof[i]]++] = i;
+    }
+    const double mu_pp = Law::mu_pp(p_);
+    for (int i = 0; i < n; ++i) {
+      const int c0 = coord(x_[i], 0), c1 = coord(y_[i], 1), c2 = coord(z_[i], 2);
+      for (int e0 = std::max(0, c0 - 1); e0 <= std::min(nc[0] - 1, c0 + 1); ++e0)
+        for (int e1 = std::max(0, c1 - 1); e1 <= std::min(nc[1] - 1, c1 + 1); ++e1)
+          for (int e2 = std::max(0, c2 - 1); e2 <= std::min(nc[2] - 1, c2 + 1); ++e2) {
+            const int c = (e0 * nc[1] + e1) * nc[2] + e2;
+            for (int s = start[c]; s < start[c + 1]; ++s) {
+              const int j = order[s];
+              if (j <= i) continue;  // each pair once
+              const double d[3] = {x_[i] - x_[j], y_[i] - y_[j], z_[i] - z_[j]};
+              const double ri = r_[i], rj = r_[j], dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+              if (!(dist2 < (ri + rj) * (ri + rj))) continue;
+              const double dist = std::sqrt(dist2), delta = ri + rj - dist;
+              double nrm[3] = {0, 0, 1};  // toward i; coincident centres: any direction
+              if (dist > 0) for (int k = 0; k < 3; ++k) nrm[k] = d[k] / dist;
+              // the contact point is the middle of the overlap (lever arms r - delta/2)
+              const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;
+              const double li[3] = {-ai * nrm[0], -ai * nrm[1], -ai * nrm[2]};
+              const double lj[3] = {aj * nrm[0], aj * nrm[1], aj * nrm[2]};
+              const double wi[3] = {wx_[i], wy_[i], wz_[i]}, wj[3] = {wx_[j], wy_[j], wz_[j]};
+              double ui[3], uj[3];
+              detail::cross(wi, li, ui);
+              detail::cross(wj, lj, uj);
+              const double vrel[3] = {vx_[i] + ui[0] - vx_[j] - uj[0], vy_[i] + ui[1] - vy_[j] - uj[1],
+                                      vz_[i] + ui[2] - vz_[j] - uj[2]};
+              double reff = 0, meff = 0;  // as the pair kernel passes them
+              if constexpr (Law::kNeedsPairProperties) {
+                const double mi = rho43pi * ri * ri * ri, mj = rho43pi * rj * rj * rj;
+                reff = ri * rj / (ri + rj);
+                meff = mi * mj / (mi + mj);
+              }
+              double F[3] = {0, 0, 0}, T[3];
+              bool done = false;
+              if constexpr (detail::HasTangentialSpring<Law>::value) {
+                if (history_) {
+                  const bool i_first = id_[i] < id_[j];
+                  const PairXi key{i_first ? id_[i] : id_[j], i_first ? id_[j] : id_[i], {0, 0, 0}};
+                  const auto it = std::lower_bound(springs.begin(), springs.end(), key, by_ids);
+                  double xi[3] = {0, 0, 0};
+                  if (it != springs.end() && it->a == key.a && it->b == key.b)
+                    for (int k = 0; k < 3; ++k) xi[k] = i_first ? it->xi[k] : -it->xi[k];
+                  // dt = 0: the spring as it stands, not advanced by another step's slip
+                  scalar_contact_history<Law>(p_, delta, nrm, li, vrel, reff, meff, mu_pp, 0.0, xi, F, T);
+                  done = true;
+                }
+              }
+              if (!done) scalar_contact<Law>(p_, delta, nrm, li, vrel, reff, meff, mu_pp, F, T);
+              add(i, F, 1.0);
+              add(j, F, -1.0);
+            }
+          }
+    }
+
+    // Container walls (slots and arguments as in integrate/wall).
+    const Container& c = cfg_.container;
+    const double muw = cfg_.wall_friction_body ? Law::mu_bp(p_) : Law::mu_pp(p_);
+    struct WallPlane { int axis; double sign, plane; int slot; };
+    std::vector<WallPlane> walls;
+    if (c.floor) walls.push_back({2, 1.0, c.lo[2], 0});
+    if (c.lid) walls.push_back({2, -1.0, c.hi[2], 1});
+    if (c.side_x) { walls.push_back({0, 1.0, c.lo[0], 2}); walls.push_back({0, -1.0, c.hi[0], 3}); }
+    if (c.side_y) { walls.push_back({1, 1.0, c.lo[1], 4}); walls.push_back({1, -1.0, c.hi[1], 5}); }
+    for (int i = 0; i < n; ++i) {
+      const double pos[3] = {x_[i], y_[i], z_[i]}, r = r_[i], w[3] = {wx_[i], wy_[i], wz_[i]};
+      for (const WallPlane& wp : walls) {
+        const double delta = r - wp.sign * (pos[wp.axis] - wp.plane);
+        if (!(delta > 0)) continue;
+        double nrm[3] = {0, 0, 0};
+        nrm[wp.axis] = wp.sign;
+        const double a = r - 0.5 * delta;
+        const double lever[3] = {-a * nrm[0], -a * nrm[1], -a * nrm[2]};
+        double u[3];
+        detail::cross(w, lever, u);
+        const double vrel[3] = {vx_[i] + u[0], vy_[i] + u[1], vz_[i] + u[2]};
+        const double m = rho43pi * r * r * r;
+        double F[3] = {0, 0, 0}, T[3];
+        bool done = false;
+        if constexpr (detail::HasTangentialSpring<Law>::value) {
+          if (history_ && wall_xi_[wp.slot][0].size() == static_cast<std::size_t>(n)) {
+            double xi[3] = {0, 0, 0};
+            xi[(wp.axis + 1) % 3] = wall_xi_[wp.slot][0][i];
+            xi[(wp.axis + 2) % 3] = wall_xi_[wp.slot][1][i];
+            scalar_contact_history<Law>(p_, delta, nrm, lever, vrel, r, m, muw, 0.0, xi, F, T);
+            done = true;
+          }
+        }
+        if (!done) scalar_contact<Law>(p_, delta, nrm, lever, vrel, r, m, muw, F, T);
+        add(i, F, 1.0);
+      }
+    }
+
+    // Bodies (as body_forces, at their current pose): few, so every particle
+    // is tried against each body's bounding box.
+    const double mu_bp = Law::mu_bp(p_);
+    for (std::size_t bi = 0; bi < bodies_.size(); ++bi) {
+      const BodyState& b = bodies_[bi];
+      double m[9], h[3];
+      detail::quat_to_matrix(b.q, m);
+      detail::shape_aabb_half(b, m, h);
+      for (int i = 0; i < n; ++i) {
+        const double rel[3] = {x_[i] - b.pos[0], y_[i] - b.pos[1], z_[i] - b.pos[2]};
+        if (std::fabs(rel[0]) > h[0] + r_[i] || std::fabs(rel[1]) > h[1] + r_[i] || std::fabs(rel[2]) > h[2] + r_[i])
+          continue;
+        const double pl[3] = {m[0] * rel[0] + m[3] * rel[1] + m[6] * rel[2],
+                              m[1] * rel[0] + m[4] * rel[1] + m[7] * rel[2],
+                              m[2] * rel[0] + m[5] * rel[1] + m[8] * rel[2]};
+        double nl[3];
+        const double delta = r_[i] - (detail::shape_distance(b, pl, nl) + b.inset);
+        if (!(delta > 0)) continue;
+        const double nrm[3] = {m[0] * nl[0] + m[1] * nl[1] + m[2] * nl[2], m[3] * nl[0] + m[4] * nl[1] + m[5] * nl[2],
+                               m[6] * nl[0] + m[7] * nl[1] + m[8] * nl[2]};
+        const double a = r_[i] - 0.5 * delta;
+        const double lever[3] = {-a * nrm[0], -a * nrm[1], -a * nrm[2]};
+        const double cp[3] = {x_[i] + lever[0], y_[i] + lever[1], z_[i] + lever[2]};
+        const double wp[3] = {wx_[i], wy_[i], wz_[i]};
+        double vp[3], vb[3];
+        detail::cross(wp, lever, vp);
+        const double rb[3] = {cp[0] - b.pos[0], cp[1] - b.pos[1], cp[2] - b.pos[2]};
+        detail::cross(b.w, rb, vb);
+        const double vrel[3] = {vx_[i] + vp[0] - b.v[0] - vb[0], vy_[i] + vp[1] - b.v[1] - vb[1],
+                                vz_[i] + vp[2] - b.v[2] - vb[2]};
+        const double mp = rho43pi * r_[i] * r_[i] * r_[i];
+        double F[3] = {0, 0, 0}, T[3];
+        bool done = false;
+        if constexpr (detail::HasTangentialSpring<Law>::value) {
+          if (history_ && bi < body_xi_.size()) {
+            double xi[3] = {0, 0, 0};
+            const auto& prev = body_xi_[bi];
+            const auto it = std::lower_bound(prev.begin(), prev.end(), id_[i],
+                                             [](const BodyContactXi& e, std::int32_t id) { return e.id < id; });
+            if (it != prev.end() && it->id == id_[i]) for (int k = 0; k < 3; ++k) xi[k] = it->xi[k];
+            scalar_contact_history<Law>(p_, delta, nrm, lever, vrel, r_[i], mp, mu_bp, 0.0, xi, F, T);
+            done = true;
+          }
+        }
+        if (!done) scalar_contact<Law>(p_, delta, nrm, lever, vrel, r_[i], mp, mu_bp, F, T);
+        add(i, F, 1.0);
+      }
+    }
+    return out;
+  }
+
   EngineStats stats() const override {
     EngineStats s;
     s.steps = steps_;

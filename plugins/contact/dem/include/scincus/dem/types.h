@@ -147,6 +147,15 @@ struct BedView {
   double time_s = 0;        // engine time
 };
 
+/// Each particle's contacts now (EngineBase::particle_contacts), in the
+/// engine's memory order (as BedView): the total contact force on it (N;
+/// other particles, container walls and bodies, gravity excluded) and how
+/// many surfaces it touches (overlap > 0).
+struct ParticleContacts {
+  std::vector<double> fx, fy, fz;
+  std::vector<std::int32_t> count;
+};
+
 /// The engine seen from outside: one virtual call per step (or per run of
 /// steps), never per particle or per contact.
 class EngineBase {
@@ -175,6 +184,13 @@ class EngineBase {
   /// mass m_eff, effective radius r_eff and approach speed v (s).
   virtual double contact_duration_s(double m_eff, double r_eff, double v) const = 0;
   virtual BedView view() const = 0;
+  /// Every particle's contact force and contact count, evaluated by the law
+  /// on the current positions and velocities (with contact history: the
+  /// springs as the last step left them): the forces the next step starts
+  /// from. On demand and serial (one pass over a cell grid built for the
+  /// call, O(particles)), for snapshots: the step loop keeps no per-particle
+  /// force, so it costs the simulation nothing.
+  virtual ParticleContacts particle_contacts() const = 0;
   /// Canonical text of the law and its parameters (logs).
   virtual std::string law_description() const = 0;
   /// The part of law_description() that a bed preparation depends on (the
@@ -192,7 +208,7 @@ class EngineBase {
 /// plugin calls make_engine. Implement it with LawPluginT<Law> (engine.h).
 class LawPlugin : public PluginBase {
  public:
-  static constexpr int kAbi = 4;  // bump when EngineBase/BedView/BodyState change
+  static constexpr int kAbi = 5;  // bump when EngineBase/BedView/BodyState change (5: particle_contacts)
   virtual int abi() const { return kAbi; }
   virtual std::unique_ptr<EngineBase> make_engine(const EngineConfig& config) const = 0;
   virtual std::string description() const = 0;
