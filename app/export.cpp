@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "scincus/interop/lammps_dump.h"
+#include "scincus/log.h"
 #include "scincus/interop/vtk_series.h"
 #include "sensor/snapshots/snapshot_format.h"
 
@@ -23,19 +24,9 @@ namespace scincus::app {
 
 namespace {
 
-const char* kExportUsage =
-    "usage: scincus export RUN_DIR --to vtk|lammps-dump [--out DIR] [--quiet]\n"
-    "Converts the snapshots a run saved (sensor `snapshots`: RUN_DIR/snapshots/*.scsnap):\n"
-    "  --to vtk          DIR/<name>.pvd (particles) and DIR/<name>_bodies.pvd, one .vtp per frame\n"
-    "                    (default DIR: RUN_DIR/vtk); open the .pvd in ParaView\n"
-    "  --to lammps-dump  DIR/<name>.lammpstrj, every frame (default DIR: RUN_DIR/dump); open it in OVITO\n"
-    "<name> is the snapshot file's (the sensor instance's).\n";
 
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
-};
-struct UsageError : BadInput {  // the command line itself: the usage follows the message
-  using BadInput::BadInput;
 };
 
 bool is_dir(const std::string& p) {
@@ -156,51 +147,19 @@ std::size_t convert(const std::string& file, bool to_vtk, const std::string& out
 
 }  // namespace
 
-int command_export(const std::vector<std::string>& args) {
-  std::string run, to, out;
-  bool quiet = false;
+int command_export(const ExportRequest& request) {
   try {
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      const std::string& a = args[i];
-      auto value = [&](const char* what) -> std::string {
-        if (i + 1 >= args.size()) throw UsageError(a + " needs " + what);
-        return args[++i];
-      };
-      if (a == "-h" || a == "--help") {
-        std::fputs(kExportUsage, stdout);
-        return 0;
-      } else if (a == "--to")
-        to = value("vtk or lammps-dump");
-      else if (a.rfind("--to=", 0) == 0)
-        to = a.substr(5);
-      else if (a == "--out")
-        out = value("a folder");
-      else if (a == "--quiet")
-        quiet = true;
-      else if (a.rfind("--", 0) == 0)
-        throw UsageError("unknown option " + a);
-      else if (run.empty())
-        run = a;
-      else
-        throw UsageError("unexpected argument '" + a + "'");
-    }
-    if (run.empty()) throw UsageError("export needs a run directory");
-    if (to.empty()) throw UsageError("export needs --to vtk or --to lammps-dump");
-    if (to != "vtk" && to != "lammps-dump") throw UsageError("--to takes vtk or lammps-dump, got '" + to + "'");
-    if (!is_dir(run)) throw BadInput(run + ": no such run directory");
-    const std::vector<std::string> files = snapshot_files(run);
-    const bool to_vtk = to == "vtk";
-    if (out.empty()) out = run + (to_vtk ? "/vtk" : "/dump");
+    if (!is_dir(request.run_dir)) throw BadInput(request.run_dir + ": no such run directory");
+    const std::vector<std::string> files = snapshot_files(request.run_dir);
+    const std::string out = request.out_dir.empty() ? request.run_dir + (request.to_vtk ? "/vtk" : "/dump")
+                                                    : request.out_dir;
     make_dirs(out);
     for (const std::string& f : files) {
       std::string written;
-      const std::size_t frames = convert(f, to_vtk, out, written);
-      if (!quiet) std::fprintf(stderr, "scincus export: %s: %zu frames -> %s\n", f.c_str(), frames, written.c_str());
+      const std::size_t frames = convert(f, request.to_vtk, out, written);
+      log_message(LogLevel::Info, "scincus export", f + ": " + std::to_string(frames) + " frames -> " + written);
     }
     return 0;
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "scincus export: %s\n%s", e.what(), kExportUsage);
-    return 2;
   } catch (const BadInput& e) {
     std::fprintf(stderr, "scincus export: %s\n", e.what());
     return 2;

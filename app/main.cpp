@@ -221,10 +221,7 @@ int main(int argc, char** argv) {
       return scincus::run_lua_script(script);
     }
     if (*export_cmd) {
-      std::vector<std::string> args = {export_dir, "--to", export_to};
-      if (quiet) args.push_back("--quiet");
-      if (!export_out.empty()) args.insert(args.end(), {"--out", export_out});
-      return scincus::app::command_export(args);
+      return scincus::app::command_export({export_dir, export_to == "vtk", export_out});
     }
     return 2;
   } catch (const CLI::ValidationError& e) {
