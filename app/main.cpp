@@ -146,13 +146,16 @@ int main(int argc, char** argv) {
   add_scene_options(check);
 
   std::string reference_filter;
-  bool reference_json = false, reference_markdown = false;
+  bool reference_json = false, reference_markdown = false, reference_readme = false;
   CLI::App* plugins = app.add_subcommand("plugins", "the world keys and every plugin, with parameters, units, "
                                                     "defaults and ranges");
   plugins->add_option("name", reference_filter, "a plugin (NAME or KIND/NAME), a kind, or `world`");
   auto* json_flag = plugins->add_flag("--json", reference_json, "as JSON");
-  plugins->add_flag("--markdown", reference_markdown, "as Markdown tables (the plugin READMEs' layout)")
-      ->excludes(json_flag);
+  auto* markdown_flag = plugins->add_flag("--markdown", reference_markdown, "as Markdown tables")->excludes(json_flag);
+  plugins->add_flag("--readme", reference_readme,
+                    "the generated block of one plugin's README.md (scripts/update_readmes.py writes it)")
+      ->excludes(json_flag)
+      ->excludes(markdown_flag);
 
   scincus::ScriptOptions script;
   CLI::App* script_cmd = app.add_subcommand("script", "run a Lua experiment script");
@@ -201,6 +204,7 @@ int main(int argc, char** argv) {
     if (*plugins) {
       const auto format = reference_json       ? scincus::app::ReferenceFormat::Json
                           : reference_markdown ? scincus::app::ReferenceFormat::Markdown
+                          : reference_readme   ? scincus::app::ReferenceFormat::Readme
                                                : scincus::app::ReferenceFormat::Text;
       return scincus::app::print_plugins_reference(scincus::default_registry(plugin_path), reference_filter, format);
     }

@@ -50,7 +50,7 @@ std::string range_text(const ParamDecl& d) {
   if (std::isinf(d.min) && std::isinf(d.max)) return "";
   const std::string lo = std::isinf(d.min) ? "" : number_text(d.min);
   const std::string hi = std::isinf(d.max) ? "" : number_text(d.max);
-  if (d.min_exclusive) return "(" + lo + ", " + (hi.empty() ? "inf)" : hi + "]");
+  if (d.min_exclusive) return hi.empty() ? "> " + lo : "(" + lo + ", " + hi + "]";
   if (hi.empty()) return ">= " + lo;
   if (lo.empty()) return "<= " + hi;
   return lo + ".." + hi;
@@ -58,19 +58,21 @@ std::string range_text(const ParamDecl& d) {
 
 // ---- text: one line a parameter, its doc wrapped to 120 columns below it
 
+// Continuation lines hang 4 columns further in.
 void print_wrapped(const std::string& text, int indent) {
-  const size_t width = 120 - static_cast<size_t>(indent);
   std::string line;
+  int line_indent = indent;
   auto flush = [&] {
-    if (!line.empty()) std::printf("%*s%s\n", indent, "", line.c_str());
+    if (!line.empty()) std::printf("%*s%s\n", line_indent, "", line.c_str());
     line.clear();
+    line_indent = indent + 4;
   };
   size_t start = 0;
   while (start < text.size()) {
     size_t end = text.find(' ', start);
     if (end == std::string::npos) end = text.size();
     const std::string word = text.substr(start, end - start);
-    if (!line.empty() && line.size() + 1 + word.size() > width) flush();
+    if (!line.empty() && line.size() + 1 + word.size() > 120 - static_cast<size_t>(line_indent)) flush();
     line += (line.empty() ? "" : " ") + word;
     start = end + 1;
   }
@@ -90,6 +92,14 @@ void print_text_decls(const std::vector<ParamDecl>& decls, int indent) {
   }
 }
 
+void print_text_outputs(const std::vector<OutputDecl>& outputs, int indent) {
+  for (const auto& o : outputs) {
+    const char* where = o.kind == OutputKind::SeriesColumn ? "series " : o.kind == OutputKind::SummaryKey ? "summary "
+                                                                                                       : "file ";
+    print_wrapped(where + o.name + (o.unit.empty() ? "" : "  (" + o.unit + ")") + ": " + o.doc, indent);
+  }
+}
+
 // ---- Markdown: the READMEs' table
 
 std::string cell(std::string s) {
@@ -97,20 +107,40 @@ std::string cell(std::string s) {
   return s;
 }
 
-void print_markdown_rows(const std::vector<ParamDecl>& decls, const std::string& prefix) {
+void append_markdown_rows(std::string& out, const std::vector<ParamDecl>& decls, const std::string& prefix) {
   for (const auto& d : decls) {
-    std::printf("| %s%s | %s | %s | %s | %s |\n", prefix.c_str(), d.name.c_str(), cell(d.unit).c_str(),
-                cell(default_text(d)).c_str(), cell(range_text(d)).c_str(), cell(d.doc).c_str());
-    if (!d.children.empty()) print_markdown_rows(d.children, prefix + d.name + ".");
+    out += "| " + prefix + d.name + " | " + cell(d.unit) + " | " + cell(default_text(d)) + " | " +
+           cell(range_text(d)) + " | " + cell(d.doc) + " |\n";
+    if (!d.children.empty()) append_markdown_rows(out, d.children, prefix + d.name + ".");
   }
 }
 
-void print_markdown_table(const std::vector<ParamDecl>& decls) {
-  std::printf("| parameter | unit | default | range | meaning |\n| --- | --- | --- | --- | --- |\n");
-  print_markdown_rows(decls, "");
+std::string markdown_params_table(const std::vector<ParamDecl>& decls) {
+  if (decls.empty()) return "No parameters.\n";
+  std::string out = "| parameter | unit | default | range | meaning |\n| --- | --- | --- | --- | --- |\n";
+  append_markdown_rows(out, decls, "");
+  return out;
+}
+
+// Names go in code spans: "<j>" would otherwise read as an HTML tag.
+std::string markdown_outputs_table(const std::vector<OutputDecl>& outputs) {
+  std::string out = "| output | unit | meaning |\n| --- | --- | --- |\n";
+  for (const auto& o : outputs) {
+    const char* where = o.kind == OutputKind::SeriesColumn ? "series" : o.kind == OutputKind::SummaryKey ? "summary"
+                                                                                                      : "file";
+    out += std::string("| ") + where + " `" + cell(o.name) + "` | " + cell(o.unit) + " | " + cell(o.doc) + " |\n";
+  }
+  return out;
 }
 
 // ---- JSON
+
+nlohmann::ordered_json outputs_json(const std::vector<OutputDecl>& outputs) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const auto& o : outputs)
+    list.push_back({{"kind", output_kind_name(o.kind)}, {"name", o.name}, {"unit", o.unit}, {"doc", o.doc}});
+  return list;
+}
 
 nlohmann::ordered_json decls_json(const std::vector<ParamDecl>& decls) {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
@@ -141,6 +171,17 @@ bool matches(const PluginInfo& p, const std::string& filter) {
 
 }  // namespace
 
+std::string plugin_readme_block(const PluginInfo& info) {
+  std::string out = readme_block_begin(info) + "\n\n## Parameters\n\n" + markdown_params_table(info.params);
+  if (!info.outputs.empty()) out += "\n## Outputs\n\n" + markdown_outputs_table(info.outputs);
+  return out + "\n" + kReadmeBlockEnd + "\n";
+}
+
+std::string readme_block_begin(const PluginInfo& info) {
+  return "<!-- generated by `scincus plugins " + info.kind + "/" + info.name +
+         " --readme`: edit the plugin's declarations, then run scripts/update_readmes.py -->";
+}
+
 int print_plugins_reference(const Registry& registry, const std::string& filter, ReferenceFormat format) {
   std::vector<const PluginInfo*> chosen;
   for (const auto* p : registry.all())
@@ -157,35 +198,54 @@ int print_plugins_reference(const Registry& registry, const std::string& filter,
       nlohmann::ordered_json doc;
       doc["scincus_version"] = kVersionString;
       doc["sdk_version"] = kSdkVersion;
-      if (show_world) doc["world"] = decls_json(world);
+      if (show_world) {
+        doc["world"] = decls_json(world);
+        doc["run_outputs"] = outputs_json(kernel_output_decls());
+      }
       doc["plugins"] = nlohmann::ordered_json::array();
       for (const auto* p : chosen)
         doc["plugins"].push_back({{"kind", p->kind}, {"name", p->name}, {"version", p->version},
-                                  {"doc", p->doc}, {"library", p->library}, {"params", decls_json(p->params)}});
+                                  {"doc", p->doc}, {"library", p->library}, {"params", decls_json(p->params)},
+                                  {"outputs", outputs_json(p->outputs)}});
       std::printf("%s\n", doc.dump(2).c_str());
       return 0;
     }
     case ReferenceFormat::Markdown:
       if (show_world) {
-        std::printf("## world\n\nThe scene's `world:` section.\n\n");
-        print_markdown_table(world);
+        std::printf("## world\n\nThe scene's `world:` section.\n\n%s", markdown_params_table(world).c_str());
+        std::printf("\n## run\n\nWhat every run writes, whatever its plugins.\n\n%s",
+                    markdown_outputs_table(kernel_output_decls()).c_str());
       }
       for (const auto* p : chosen) {
-        std::printf("\n## %s/%s\n\n%s\n\n", p->kind.c_str(), p->name.c_str(), p->doc.c_str());
-        if (p->params.empty()) std::printf("No parameters.\n");
-        else print_markdown_table(p->params);
+        std::printf("\n## %s/%s\n\n%s\n\n%s", p->kind.c_str(), p->name.c_str(), p->doc.c_str(),
+                    markdown_params_table(p->params).c_str());
+        if (!p->outputs.empty()) std::printf("\n%s", markdown_outputs_table(p->outputs).c_str());
       }
+      return 0;
+    case ReferenceFormat::Readme:
+      if (chosen.size() != 1) {
+        std::fprintf(stderr, "scincus plugins --readme: name one plugin (KIND/NAME); '%s' matches %zu\n",
+                     filter.c_str(), chosen.size());
+        return 2;
+      }
+      std::printf("%s", plugin_readme_block(*chosen.front()).c_str());
       return 0;
     case ReferenceFormat::Text:
       std::printf("Scincus %s, SDK version %d\n", kVersionString, kSdkVersion);
       if (show_world) {
         std::printf("\nworld:\n  the scene's world section\n");
         print_text_decls(world, 4);
+        std::printf("\nrun:\n  what every run writes\n");
+        print_text_outputs(kernel_output_decls(), 4);
       }
       for (const auto* p : chosen) {
         std::printf("\n%s/%s  (version %s)\n", p->kind.c_str(), p->name.c_str(), p->version.c_str());
         print_wrapped(p->doc, 2);
         print_text_decls(p->params, 4);
+        if (!p->outputs.empty()) {
+          std::printf("  writes:\n");
+          print_text_outputs(p->outputs, 4);
+        }
       }
       return 0;
   }

@@ -13,7 +13,7 @@ namespace scincus {
 
 namespace {
 std::atomic<int> g_threshold{static_cast<int>(LogLevel::Info)};
-std::atomic<double> g_heartbeat_s{60.0};
+std::atomic<double> g_heartbeat_s{30.0};
 std::mutex g_stderr_mutex;
 // A progress line is on the terminal without its newline: the next message
 // ends it first so the two do not share a line.

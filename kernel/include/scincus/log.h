@@ -26,7 +26,7 @@ SCINCUS_API void log_message(LogLevel level, const std::string& source, const st
 SCINCUS_API void log_format(LogLevel level, const char* source, const char* format, ...)
     __attribute__((format(printf, 3, 4)));
 
-/// Seconds between progress lines off a terminal (default 60; <= 0: none).
+/// Seconds between progress lines off a terminal (default 30; <= 0: none).
 SCINCUS_API void set_heartbeat_s(double seconds);
 SCINCUS_API double heartbeat_s();
 SCINCUS_API bool stderr_is_terminal();

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "scincus/output.h"
 #include "scincus/param.h"
 #include "scincus/plugin.h"
 #include "scincus/summary.h"
@@ -41,6 +42,8 @@ struct SCINCUS_API PluginInfo {
   std::string doc;      // one line
   std::vector<ParamDecl> params;
   PluginFactory factory;
+  /// What it writes (series columns, summary keys, files), for the reference.
+  std::vector<OutputDecl> outputs{};
   std::string library{};  // filled by the loader: the file it came from
 };
 

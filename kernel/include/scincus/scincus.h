@@ -5,6 +5,7 @@
 #include "scincus/files.h"
 #include "scincus/log.h"
 #include "scincus/math.h"
+#include "scincus/output.h"
 #include "scincus/param.h"
 #include "scincus/plugin.h"
 #include "scincus/registry.h"

@@ -759,7 +759,7 @@ SCINCUS_PLUGIN_LIBRARY(dem) {
       vec3_param("angular_velocity_rad_s", Vec3::Zero(), "rad/s", "initial angular velocity"),
       real_param("diameter_m", 0.00587, "m", "diameter").above(0),
   };
-  registry.add(PluginInfo{
+  PluginInfo info{
       kind::kContact, "dem", "1.0", "granular bed of spheres (DEM), coupled to every body of the world",
       {
           plugin_param("law", "dem_law", "hertz_coulomb", "pair law (a plugin of kind dem_law)"),
@@ -813,5 +813,37 @@ SCINCUS_PLUGIN_LIBRARY(dem) {
                        "snapshots as VTK (binary .vtp per frame, particles and bodies, with a .pvd collection each) "
                        "and/or a LAMMPS text dump (one file, a frame appended per snapshot)"),
       },
-      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<contact::Dem>(p); }});
+      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<contact::Dem>(p); }};
+  // "particles" and "warnings" (the clearance warnings go there) are the kernel's.
+  info.outputs = {
+      summary_key("bed", "", "where the particles came from: explicit, poured or cache"),
+      summary_key("packing_fraction", "1",
+                  "poured bed: packing fraction of the bulk (2 PD in from walls and floor, below the surface)"),
+      summary_key("bed_surface_z_m", "m", "poured bed: height of the levelled surface"),
+      summary_key("bed_prep_wall_s", "s", "poured bed: wall-clock time of the preparation (the original's if cached)"),
+      summary_key("bed_settle_time_s", "s", "poured bed: simulated settling time"),
+      summary_key("bed_from_cache", "", "poured bed: whether it was loaded from the bed cache"),
+      summary_key("bed_cache_file", "", "poured bed with cache: true: path of the bed cache file"),
+      summary_key("bed_highest_centre_z_m", "m", "poured bed: the highest particle centre (the levelling, as run)"),
+      summary_key("dem_threads", "", "OpenMP threads the engine runs on (fewer for a small bed)"),
+      summary_key("dem_particles_removed_for_bodies", "",
+                  "with bodies and remove_overlapping: particles removed where the bodies start"),
+      summary_key("dem_body_inset_start_m", "m", "insertion grow: the bodies' inward surface offset at t = 0"),
+      summary_key("shell_packing_fraction_start", "1",
+                  "poured bed with bodies: solid fraction in a 1 PD shell around the bodies at the start"),
+      summary_key("shell_packing_fraction_relaxed", "1",
+                  "poured bed with bodies and a gait: the same when the gait starts (the relaxed bed)"),
+      summary_key("dem_law", "", "the pair law and its parameters"),
+      summary_key("dem_mean_diameter_m", "m", "mean particle diameter (PD) of the size mix"),
+      summary_key("dem_neighbor_rebuilds", "", "neighbour list rebuilds during the run (not the bed preparation's)"),
+      summary_key("dem_pairs_per_particle", "", "entries of the half neighbour list per particle, at the end"),
+      summary_key("dem_bytes_per_particle", "", "heap the engine's arrays hold, in bytes, per particle"),
+      summary_key("dem_kinetic_energy_J", "J", "translational + rotational kinetic energy of the particles at the end"),
+      output_file("vtk/<instance>.pvd", "snapshot_format vtk or both: ParaView collection of the particle frames"),
+      output_file("vtk/<instance>_<j>.vtp", "snapshot_format vtk or both: particles of frame j (from 000000)"),
+      output_file("vtk/<instance>_bodies.pvd", "snapshot_format vtk or both, with bodies: collection of body frames"),
+      output_file("vtk/<instance>_bodies_<j>.vtp", "snapshot_format vtk or both, with bodies: body surfaces, frame j"),
+      output_file("dump/<instance>.lammpstrj", "snapshot_format lammps_dump or both: LAMMPS text dump, every frame"),
+  };
+  registry.add(std::move(info));
 }

@@ -344,9 +344,15 @@ void RftContact::finish(World& world) { world.summary().set("rft_max_body_force_
 
 SCINCUS_PLUGIN_LIBRARY(rft) {
   using namespace scincus;
-  registry.add(PluginInfo{
+  PluginInfo info{
       kind::kContact, "rft", "1.0",
       "granular resistive force theory on World bodies: in-plane law (subsurface) or 3D surface law",
       rft::contact_param_decls(),
-      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<rft::RftContact>(p); }});
+      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<rft::RftContact>(p); }};
+  info.outputs = {
+      summary_key("rft_medium", "", "the RFT medium file used"),
+      summary_key("rft_law", "", "which law: surface (Li, Zhang & Goldman 2013) or plane (Maladen et al. 2009 form)"),
+      summary_key("rft_max_body_force_N", "N", "largest force the medium put on one body in a step"),
+  };
+  registry.add(std::move(info));
 }

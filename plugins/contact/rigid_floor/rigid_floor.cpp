@@ -32,7 +32,7 @@ class RigidFloor : public ContactPlugin {
 
 SCINCUS_PLUGIN_LIBRARY(rigid_floor) {
   using namespace scincus;
-  registry.add(PluginInfo{
+  PluginInfo info{
       kind::kContact, "rigid_floor", "1.0", "static rigid plane z = height_m with Coulomb friction (Bullet)",
       {
           real_param("height_m", 0.0, "m", "height of the floor surface"),
@@ -41,5 +41,7 @@ SCINCUS_PLUGIN_LIBRARY(rigid_floor) {
                      "ratio of friction along the body axis to across it (1: isotropic; a snake: 0.1)")
               .above(0).range(0, 100),
       },
-      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<contact::RigidFloor>(p); }});
+      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<contact::RigidFloor>(p); }};
+  info.outputs = {};  // writes nothing: the multibody solver applies its contacts
+  registry.add(std::move(info));
 }

@@ -8,7 +8,7 @@ SCINCUS_PLUGIN_LIBRARY(hertz_coulomb) {
   using namespace scincus;
   using dem::HertzCoulomb;
   const HertzCoulomb::Params d;
-  registry.add(PluginInfo{
+  PluginInfo info{
       "dem_law", HertzCoulomb::kName, "1.0",
       "Hertz normal force with viscoelastic damping and regularised Coulomb friction (docs/model.md §1)",
       {
@@ -37,5 +37,7 @@ SCINCUS_PLUGIN_LIBRARY(hertz_coulomb) {
         q.history = p.choice("tangential") == "history";
         q.kt_over_kn = p.real("kt_over_kn");
         return std::make_unique<dem::LawPluginT<HertzCoulomb>>(q);
-      }});
+      }};
+  info.outputs = {};  // a pair law writes nothing: the dem plugin reports for it
+  registry.add(std::move(info));
 }

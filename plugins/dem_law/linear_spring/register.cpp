@@ -8,10 +8,10 @@ SCINCUS_PLUGIN_LIBRARY(linear_spring) {
   using namespace scincus;
   using dem::LinearSpring;
   const LinearSpring::Params d;
-  registry.add(PluginInfo{
+  PluginInfo info{
       "dem_law", LinearSpring::kName, "1.0", "linear spring-dashpot normal force with regularised Coulomb friction",
       {
-          real_param("k_n", d.k_n, "N m^-1", "normal stiffness: F_n = k_n delta + gamma_n v_n").above(0),
+          real_param("k_n", d.k_n, "N/m", "normal stiffness: F_n = k_n delta + gamma_n v_n").above(0),
           real_param("gamma_n", d.gamma_n, "kg s^-1", "normal damping").at_least(0),
           real_param("gamma_t", d.gamma_t, "kg s^-1", "friction regularisation: F_t = -min(mu F_n, gamma_t |v_t|)")
               .at_least(0),
@@ -26,5 +26,7 @@ SCINCUS_PLUGIN_LIBRARY(linear_spring) {
         q.mu_pp = p.real("mu_pp");
         q.mu_bp = p.real("mu_bp");
         return std::make_unique<dem::LawPluginT<LinearSpring>>(q);
-      }});
+      }};
+  info.outputs = {};  // a pair law writes nothing: the dem plugin reports for it
+  registry.add(std::move(info));
 }

@@ -2,7 +2,7 @@
 
 SCINCUS_PLUGIN_LIBRARY(traveling_wave) {
   using namespace scincus;
-  registry.add(PluginInfo{
+  PluginInfo info{
       kind::kGait, "traveling_wave", "1.0",
       "open-loop travelling wave head to tail, beta0 calibrated from A/lambda (docs/model.md §4)",
       {
@@ -28,5 +28,10 @@ SCINCUS_PLUGIN_LIBRARY(traveling_wave) {
         w.amplitude_measure =
             p.choice("amplitude_measure") == "excursion" ? AmplitudeMeasure::Excursion : AmplitudeMeasure::SineFit;
         return std::make_unique<gait::TravelingWave>(w, p);
-      }});
+      }};
+  info.outputs = {
+      summary_key("gait_amplitude_rad", "rad", "beta0 used (given, or calibrated from A_over_lambda)"),
+      summary_key("gait_frequency_hz", "Hz", "oscillation frequency f"),
+  };
+  registry.add(std::move(info));
 }

@@ -65,7 +65,7 @@ class Rod : public RobotPlugin {
 
 SCINCUS_PLUGIN_LIBRARY(rod) {
   using namespace scincus;
-  registry.add(PluginInfo{
+  PluginInfo info{
       kind::kRobot, "rod", "1.0",
       "kinematic rod (one robot segment: segment prism) dragged at constant speed, axis at psi to the velocity",
       {
@@ -82,5 +82,13 @@ SCINCUS_PLUGIN_LIBRARY(rod) {
           real_param("mass_kg", 0.83 / 7, "kg", "mass (the rod is kinematic: it only sets the time-step check)")
               .above(0),
       },
-      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<robot::Rod>(p); }});
+      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<robot::Rod>(p); }};
+  info.outputs = {
+      summary_key("rod_psi_deg", "deg", "angle between the rod's axis and its velocity (psi_deg)"),
+      summary_key("rod_speed_m_s", "m/s", "drag speed (speed_m_s)"),
+      summary_key("rod_depth_center_z_m", "m", "height of the rod's centre: the depth of the drag"),
+      summary_key("rod_velocity_error_m_s", "m/s",
+                  "change of the rod's velocity over the run (must be 0: kinematic)"),
+  };
+  registry.add(std::move(info));
 }

@@ -58,7 +58,7 @@ class SphereIntruder : public RobotPlugin {
 
 SCINCUS_PLUGIN_LIBRARY(sphere_intruder) {
   using namespace scincus;
-  registry.add(PluginInfo{
+  PluginInfo info{
       kind::kRobot, "sphere_intruder", "1.0", "free sphere dropped or launched onto a bed (impact test)",
       {
           real_param("diameter_m", 0.0635, "m", "sphere diameter").above(0),
@@ -71,5 +71,10 @@ SCINCUS_PLUGIN_LIBRARY(sphere_intruder) {
               .at_least(0),
           real_param("gap_m", 0.002, "m", "with impact_speed_m_s: start this far above the surface").at_least(0),
       },
-      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<robot::SphereIntruder>(p); }});
+      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<robot::SphereIntruder>(p); }};
+  info.outputs = {
+      summary_key("intruder_start_speed_m_s", "m/s", "downward speed at the start (0: released from rest)"),
+      summary_key("intruder_impact_speed_m_s", "m/s", "free-fall speed on reaching the bed surface"),
+  };
+  registry.add(std::move(info));
 }

@@ -127,7 +127,7 @@ class Accelerometer : public SensorPlugin {
 
 SCINCUS_PLUGIN_LIBRARY(accelerometer) {
   using namespace scincus;
-  registry.add(PluginInfo{
+  PluginInfo info{
       kind::kSensor, "accelerometer", "1.0",
       "a body's specific force (contact force / m) in g, peak value and penetration below the bed surface",
       {
@@ -135,5 +135,22 @@ SCINCUS_PLUGIN_LIBRARY(accelerometer) {
               .range(0, 1e9),
           string_param("body", "", "body name (empty: the robot's first segment, else the first body)"),
       },
-      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<sensors::Accelerometer>(p); }});
+      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<sensors::Accelerometer>(p); }};
+  info.outputs = {
+      series_column("t_s", "s", "simulated time"),
+      series_column("z_m", "m", "body's centre height"),
+      series_column("vz_m_s", "m/s", "body's vertical velocity"),
+      series_column("ax_g", "1", "specific force x (contact force / mass), in g = 9.81 m s^-2"),
+      series_column("ay_g", "1", "specific force y, in g"),
+      series_column("az_g", "1", "specific force z, in g (0 in free fall, 1 at rest on the bed)"),
+      series_column("a_g", "1", "magnitude of the specific force, in g"),
+      series_column("az_kinematic_g", "1", "vertical acceleration from velocity differences (includes gravity), in g"),
+      series_column("depth_m", "m",
+                    "depth of the body's lowest point below the bed surface (NaN without a poured bed)"),
+      summary_key("peak_acceleration_g", "1", "largest |specific force| / g, every step"),
+      summary_key("peak_acceleration_time_s", "s", "when the peak happened"),
+      summary_key("penetration_depth_m", "m",
+                  "deepest the body's lowest point went below the levelled bed surface (null: no poured bed)"),
+  };
+  registry.add(std::move(info));
 }

@@ -113,10 +113,20 @@ class Camera : public SensorPlugin {
 
 SCINCUS_PLUGIN_LIBRARY(camera) {
   using namespace scincus;
-  registry.add(PluginInfo{kind::kSensor, "camera", "1.0",
-                          "offscreen renders (OSMesa) with a Dear ImGui overlay to PNG frames and MP4",
-                          render::camera_param_decls(),
-                          [](const ParamSet& p) -> std::unique_ptr<PluginBase> {
-                            return std::make_unique<sensors::Camera>(p);
-                          }});
+  PluginInfo info{kind::kSensor, "camera", "1.0",
+                  "offscreen renders (OSMesa) with a Dear ImGui overlay to PNG frames and MP4",
+                  render::camera_param_decls(),
+                  [](const ParamSet& p) -> std::unique_ptr<PluginBase> {
+                    return std::make_unique<sensors::Camera>(p);
+                  }};
+  info.outputs = {
+      summary_key("<instance>_frames", "", "frames rendered (with an output directory)"),
+      summary_key("<instance>_video", "", "with video: true: path of the MP4"),
+      summary_key("<instance>_render_ms_per_frame", "ms", "wall-clock time to render a frame, mean"),
+      summary_key("<instance>_write_ms_per_frame", "ms", "wall-clock time to write a frame (PNG, video pipe), mean"),
+      output_file("<instance>/frame_<j>.png",
+                  "with png: true: every png_every-th frame from frame_00000.png (folder: `folder` if set)"),
+      output_file("<instance>.mp4", "with video: true: the MP4 (ffmpeg, libx264; named `folder` if set)"),
+  };
+  registry.add(std::move(info));
 }

@@ -217,6 +217,8 @@ double body_top(const snapshots::BodyInfo& b, const double* pose) {
   if (b.shape == 1) return z + b.half[2];
   return z + b.radius;
 }
+// Upright shapes (as body_top): exact for spheres, the intruders that ask.
+double body_bottom(const snapshots::BodyInfo& b, const double* pose) { return 2 * pose[2] - body_top(b, pose); }
 double body_reach(const snapshots::BodyInfo& b) {
   if (b.shape == 2) return 0.5 * b.length + 0.5 * b.width;
   if (b.shape == 1) return std::sqrt(b.half[0] * b.half[0] + b.half[1] * b.half[1] + b.half[2] * b.half[2]);
@@ -402,7 +404,9 @@ struct OverlayRequest {
   double t = 0, f = 0;
   bool has_gait = false;
   double speed = NAN, efficiency = NAN;
-  std::vector<float> t_hist, x_hist;
+  bool intruder = false;
+  double depth_m = NAN, vz_m_s = NAN, az_g = NAN;
+  std::vector<float> t_hist, x_hist, depth_hist_m, az_hist_g;
   std::vector<std::vector<float>> joints;
 };
 
@@ -575,10 +579,35 @@ double OverlayHistory::x_at(double t) const {
   return x_[i - 1] + w * (x_[i] - x_[i - 1]);
 }
 
+bool overlay_shows_intruder(const Header& h) {
+  return !h.has_gait && std::isfinite(h.surface_z) && !h.bodies.empty();
+}
+
+void OverlayHistory::add_intruder(const Header& h, const Frame& f) {
+  double lowest_m = 1e300;
+  for (int b : robot_bodies(h)) {
+    if (static_cast<std::size_t>(b) * 7 + 3 > f.body_pose.size()) continue;
+    lowest_m = std::min(lowest_m, body_bottom(h.bodies[b], &f.body_pose[b * 7]));
+  }
+  if (lowest_m > 1e299) return;
+  depth_m_ = h.surface_z - lowest_m;
+  depth_hist_.push_back(static_cast<float>(depth_m_));
+  const std::size_t n = z_.size();
+  const double z_now = robot_com(h, f)[2];
+  z_.push_back(z_now);
+  if (n >= 1) {
+    const double vz_before = vz_m_s_;
+    vz_m_s_ = (z_now - z_[n - 1]) / std::max(1e-300, t_[n] - t_[n - 1]);
+    if (n >= 2) az_g_ = (vz_m_s_ - vz_before) / std::max(1e-300, t_[n] - t_[n - 1]) / 9.81;
+  }
+  az_hist_.push_back(static_cast<float>(std::isfinite(az_g_) ? az_g_ : 0.0));
+}
+
 void OverlayHistory::add(const Header& h, const Frame& f) {
   const std::array<double, 3> com = robot_com(h, f);
   if (!t_.empty() && f.t <= t_.back()) return;  // frames arrive in time order
   t_.push_back(f.t);
+  if (overlay_shows_intruder(h)) add_intruder(h, f);
   x_.push_back(com[0]);
   tf_.push_back(static_cast<float>(f.t));
   xf_.push_back(static_cast<float>(com[0]));
@@ -994,6 +1023,14 @@ void Renderer::draw(const Header& h, const Frame& f, const CameraSpec& cam, cons
       r.t_hist.assign(th.begin() + first, th.end());
       r.x_hist.assign(history->com_x().begin() + first, history->com_x().end());
       for (const auto& j : history->joints()) r.joints.emplace_back(j.begin() + std::min(first, j.size()), j.end());
+      r.intruder = overlay_shows_intruder(h) && history->depth_history_m().size() == th.size();
+      if (r.intruder) {
+        r.depth_m = history->depth_m();
+        r.vz_m_s = history->vertical_speed_m_s();
+        r.az_g = history->vertical_acceleration_g();
+        r.depth_hist_m.assign(history->depth_history_m().begin() + first, history->depth_history_m().end());
+        r.az_hist_g.assign(history->acceleration_history_g().begin() + first, history->acceleration_history_g().end());
+      }
     }
     m.overlays.push_back(std::move(r));
   }
@@ -1078,6 +1115,12 @@ void Renderer::Impl::build_overlay(const OverlayRequest& r, int tile) {
       if (std::isfinite(r.efficiency)) ImGui::Text("wave efficiency = %.2f", r.efficiency);
       else ImGui::TextUnformatted("wave efficiency = -");
     }
+    if (s.speed && r.intruder) {
+      if (r.depth_m >= 0) ImGui::Text("depth = %.1f mm below the surface", 1000 * r.depth_m);
+      else ImGui::Text("%.1f mm above the surface", -1000 * r.depth_m);
+      if (std::isfinite(r.vz_m_s)) ImGui::Text("v_z = %+.2f m/s", r.vz_m_s);
+      if (std::isfinite(r.az_g)) ImGui::Text("a_z = %+.1f g", r.az_g);
+    }
     ImGui::End();
   }
   const bool joints = s.joint_plot && !r.joints.empty();
@@ -1088,7 +1131,12 @@ void Renderer::Impl::build_overlay(const OverlayRequest& r, int tile) {
     ImGui::SetNextWindowBgAlpha(0.62f);
     ImGui::Begin(name, nullptr, flags);
     ImGui::SetWindowFontScale(static_cast<float>(s.font_scale));
-    if (s.com_plot) plot_panel("centre of mass x (cm)", r.t_hist, {r.x_hist}, 100.f, "cm", size, false);
+    if (s.com_plot && r.intruder) {
+      plot_panel("depth below the surface (mm)", r.t_hist, {r.depth_hist_m}, 1000.f, "mm", size, false);
+      plot_panel("vertical acceleration (g)", r.t_hist, {r.az_hist_g}, 1.f, "g", size, false);
+    } else if (s.com_plot) {
+      plot_panel("centre of mass x (cm)", r.t_hist, {r.x_hist}, 100.f, "cm", size, false);
+    }
     if (joints) plot_panel("joint angles (deg)", r.t_hist, r.joints, 180.f / static_cast<float>(M_PI), "deg", size, true);
     ImGui::End();
   }

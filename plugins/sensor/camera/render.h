@@ -113,14 +113,28 @@ class OverlayHistory {
   const std::vector<float>& t() const { return tf_; }
   const std::vector<float>& com_x() const { return xf_; }
   const std::vector<std::vector<float>>& joints() const { return joints_; }
+  // An intruder (no gait, a bed surface: the impact): how deep its lowest
+  // point is below the levelled surface, its vertical speed and acceleration
+  // (finite differences of the frames' positions; g = 9.81 m s^-2).
+  double depth_m() const { return depth_m_; }
+  double vertical_speed_m_s() const { return vz_m_s_; }
+  double vertical_acceleration_g() const { return az_g_; }
+  const std::vector<float>& depth_history_m() const { return depth_hist_; }
+  const std::vector<float>& acceleration_history_g() const { return az_hist_; }
 
  private:
   double x_at(double t) const;
-  std::vector<double> t_, x_, lambda_hist_;
-  std::vector<float> tf_, xf_;
+  void add_intruder(const Header& h, const Frame& f);
+  std::vector<double> t_, x_, z_, lambda_hist_;
+  std::vector<float> tf_, xf_, depth_hist_, az_hist_;
   std::vector<std::vector<float>> joints_;
   double speed_ = NAN, efficiency_ = NAN, lambda_ = NAN;
+  double depth_m_ = NAN, vz_m_s_ = NAN, az_g_ = NAN;
 };
+
+/// Whether the overlay shows an intruder's depth and acceleration (no gait,
+/// a levelled bed surface, bodies) rather than a swimmer's speed.
+bool overlay_shows_intruder(const Header& h);
 
 /// Centre of mass of the robot's bodies (all bodies if the robot has none).
 std::array<double, 3> robot_com(const Header& h, const Frame& f);

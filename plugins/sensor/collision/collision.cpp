@@ -121,12 +121,22 @@ class Collision : public SensorPlugin {
 
 SCINCUS_PLUGIN_LIBRARY(collision) {
   using namespace scincus;
-  registry.add(PluginInfo{
+  PluginInfo info{
       kind::kSensor, "collision", "1.0",
       "first contact of a DEM particle with another or with the nearest wall: restitution and duration",
       {
           int_param("particle", 0, "id of the watched particle").at_least(0),
           int_param("other", 1, "id of the other particle; -1: the container wall nearest to it").at_least(-1),
       },
-      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<sensors::Collision>(p); }});
+      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<sensors::Collision>(p); }};
+  info.outputs = {
+      series_column("t_s", "s", "simulated time (every step)"),
+      series_column("overlap_m", "m", "overlap: r_a + r_b - |x_a - x_b| (pair), r_a - distance to the wall"),
+      series_column("normal_speed_m_s", "m/s", "normal relative speed, positive while approaching"),
+      summary_key("restitution_coefficient", "1",
+                  "-(v_n after) / (v_n before) of the first contact (null without a complete contact)"),
+      summary_key("contact_duration_s", "s", "duration of the first contact (null without a complete contact)"),
+      summary_key("approach_speed_m_s", "m/s", "normal approach speed just before the contact (null: none)"),
+  };
+  registry.add(std::move(info));
 }

@@ -39,9 +39,19 @@ class ComTracker : public SensorPlugin {
 
 SCINCUS_PLUGIN_LIBRARY(com_tracker) {
   using namespace scincus;
-  registry.add(PluginInfo{kind::kSensor, "com_tracker", "1.0", "robot centre of mass position and velocity",
-                          {real_param("rate_hz", 100.0, "Hz", "sampling rate (0: every step)").range(0, 1e7)},
-                          [](const ParamSet& p) -> std::unique_ptr<PluginBase> {
-                            return std::make_unique<sensors::ComTracker>(p);
-                          }});
+  PluginInfo info{kind::kSensor, "com_tracker", "1.0", "robot centre of mass position and velocity",
+                  {real_param("rate_hz", 100.0, "Hz", "sampling rate (0: every step)").range(0, 1e7)},
+                  [](const ParamSet& p) -> std::unique_ptr<PluginBase> {
+                    return std::make_unique<sensors::ComTracker>(p);
+                  }};
+  info.outputs = {
+      series_column("t_s", "s", "simulated time (a row at t = 0, then every 1/rate_hz)"),
+      series_column("x_m", "m", "robot's mass-weighted centre of mass x"),
+      series_column("y_m", "m", "centre of mass y"),
+      series_column("z_m", "m", "centre of mass z"),
+      series_column("vx_m_s", "m/s", "centre of mass velocity x (mass-weighted over the segments)"),
+      series_column("vy_m_s", "m/s", "centre of mass velocity y"),
+      series_column("vz_m_s", "m/s", "centre of mass velocity z"),
+  };
+  registry.add(std::move(info));
 }

@@ -149,7 +149,7 @@ class DragForce : public SensorPlugin {
 
 SCINCUS_PLUGIN_LIBRARY(drag_force) {
   using namespace scincus;
-  registry.add(PluginInfo{
+  PluginInfo info{
       kind::kSensor, "drag_force", "1.0",
       "drag on a dragged body (robot/rod): along/across its velocity and its axis, averaged over a steady window",
       {
@@ -160,5 +160,35 @@ SCINCUS_PLUGIN_LIBRARY(drag_force) {
               .at_least(0),
           real_param("rate_hz", 0.0, "Hz", "sampling rate (0: every step)").range(0, 1e7),
       },
-      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<sensors::DragForce>(p); }});
+      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<sensors::DragForce>(p); }};
+  info.outputs = {
+      series_column("t_s", "s", "simulated time (from the first step on, while the body moves)"),
+      series_column("drag_along_N", "N", "horizontal force along the velocity, positive opposing the motion"),
+      series_column("drag_across_N", "N", "horizontal force across the velocity, positive toward z x v"),
+      series_column("lift_N", "N", "vertical force"),
+      series_column("f_par_N_m", "N/m", "force per unit length opposing the velocity's part along the axis"),
+      series_column("f_perp_N_m", "N/m", "force per unit length opposing the velocity's part across the axis"),
+      series_column("psi_deg", "deg", "angle between the velocity and the body's axis"),
+      series_column("x_m", "m", "body's x position"),
+      summary_key("drag_samples", "", "samples in the averaging window"),
+      summary_key("drag_window_s", "s", "length of the averaging window (average_from_s to the end)"),
+      summary_key("drag_length_m", "m", "length the per-unit-length forces refer to (default: the RFT length)"),
+      summary_key("drag_note", "", "only when no sample fell in the averaging window: says so"),
+      summary_key("drag_psi_deg", "deg", "angle between velocity and axis (the last sample's)"),
+      summary_key("drag_along_N", "N", "mean drag along the velocity (positive: opposing the motion)"),
+      summary_key("drag_across_N", "N", "mean force across the velocity (positive toward z x v)"),
+      summary_key("drag_lift_N", "N", "mean vertical force"),
+      summary_key("drag_par_N_m", "N/m", "mean F_par: force per unit length opposing the velocity along the axis"),
+      summary_key("drag_perp_N_m", "N/m", "mean F_perp: force per unit length opposing the velocity across it"),
+      summary_key("drag_straight_length_m", "m", "in a DEM bed, a segment prism: its straight length"),
+      summary_key("drag_par_straight_N_m", "N/m",
+                  "in a DEM bed, a segment prism: drag_par_N_m without the end caps, per straight length"),
+      summary_key("drag_perp_straight_N_m", "N/m",
+                  "in a DEM bed, a segment prism: drag_perp_N_m without the end caps, per straight length"),
+      summary_key("drag_along_sd_N", "N", "standard deviation of the drag_along_N samples (the fluctuation)"),
+      summary_key("drag_across_sd_N", "N", "standard deviation of the drag_across_N samples"),
+      summary_key("drag_par_sd_N_m", "N/m", "standard deviation of the F_par samples"),
+      summary_key("drag_perp_sd_N_m", "N/m", "standard deviation of the F_perp samples"),
+  };
+  registry.add(std::move(info));
 }

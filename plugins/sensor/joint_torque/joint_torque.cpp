@@ -121,11 +121,27 @@ class JointTorque : public SensorPlugin {
 
 SCINCUS_PLUGIN_LIBRARY(joint_torque) {
   using namespace scincus;
-  registry.add(PluginInfo{kind::kSensor, "joint_torque", "1.0",
-                          "joint angles, targets and motor torques; torque fundamental, ripple and tracking error",
-                          {real_param("rate_hz", 100.0, "Hz", "sampling rate of the series (0: every step)")
-                               .range(0, 1e7)},
-                          [](const ParamSet& p) -> std::unique_ptr<PluginBase> {
-                            return std::make_unique<sensors::JointTorque>(p);
-                          }});
+  PluginInfo info{kind::kSensor, "joint_torque", "1.0",
+                  "joint angles, targets and motor torques; torque fundamental, ripple and tracking error",
+                  {real_param("rate_hz", 100.0, "Hz", "sampling rate of the series (0: every step)").range(0, 1e7)},
+                  [](const ParamSet& p) -> std::unique_ptr<PluginBase> {
+                    return std::make_unique<sensors::JointTorque>(p);
+                  }};
+  info.outputs = {
+      series_column("t_s", "s", "simulated time"),
+      series_column("angle_rad_<j>", "rad", "angle of joint j (1: nearest the head)"),
+      series_column("target_rad_<j>", "rad", "target angle of joint j (the gait's)"),
+      series_column("torque_N_m_<j>", "N m", "motor torque of joint j on the tail-side segment about the joint axis"),
+      summary_key("max_joint_torque_N_m", "N m", "largest |torque| of any joint in the measurement window, raw"),
+      summary_key("joint_torque_amplitude_N_m", "N m",
+                  "per joint, head to tail: torque's fitted Fourier amplitude at f (null without a gait)"),
+      summary_key("joint_torque_ripple_N_m", "N m",
+                  "per joint, head to tail: RMS of the torque minus fitted mean and fundamental"),
+      summary_key("joint_torque_mean_N_m", "N m", "per joint, head to tail: the fitted mean torque"),
+      summary_key("joint_torque_half_range_N_m", "N m",
+                  "per joint, head to tail: half the peak-to-peak torque in the measurement window"),
+      summary_key("joint_tracking_rms_deg", "deg", "RMS of angle minus target, every step of the run, all joints"),
+      summary_key("joint_tracking_max_deg", "deg", "largest |angle minus target|, every step of the run, all joints"),
+  };
+  registry.add(std::move(info));
 }

@@ -36,9 +36,19 @@ class Markers : public SensorPlugin {
 
 SCINCUS_PLUGIN_LIBRARY(markers) {
   using namespace scincus;
-  registry.add(PluginInfo{kind::kSensor, "markers", "1.0", "head and tail marker trajectories",
-                          {real_param("rate_hz", 100.0, "Hz", "sampling rate (0: every step)").range(0, 1e7)},
-                          [](const ParamSet& p) -> std::unique_ptr<PluginBase> {
-                            return std::make_unique<sensors::Markers>(p);
-                          }});
+  PluginInfo info{kind::kSensor, "markers", "1.0", "head and tail marker trajectories",
+                  {real_param("rate_hz", 100.0, "Hz", "sampling rate (0: every step)").range(0, 1e7)},
+                  [](const ParamSet& p) -> std::unique_ptr<PluginBase> {
+                    return std::make_unique<sensors::Markers>(p);
+                  }};
+  info.outputs = {
+      series_column("t_s", "s", "simulated time"),
+      series_column("head_x_m", "m", "head marker x: the mast at the free end of the first segment, top face"),
+      series_column("head_y_m", "m", "head marker y"),
+      series_column("head_z_m", "m", "head marker z"),
+      series_column("tail_x_m", "m", "tail marker x: the mast at the free end of the last segment, top face"),
+      series_column("tail_y_m", "m", "tail marker y"),
+      series_column("tail_z_m", "m", "tail marker z"),
+  };
+  registry.add(std::move(info));
 }

@@ -117,9 +117,26 @@ void RftPrediction::finish(World& world) {
 
 SCINCUS_PLUGIN_LIBRARY(rft_prediction) {
   using namespace scincus;
-  registry.add(PluginInfo{
+  PluginInfo info{
       kind::kSensor, "rft_prediction", "1.0",
       "quasi-static RFT prediction (speed, wave efficiency) for the scene's robot and travelling-wave gait",
       rft::prediction_param_decls(),
-      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<rft::RftPrediction>(p); }});
+      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<rft::RftPrediction>(p); }};
+  info.outputs = {
+      summary_key("rft_forward_speed_m_s", "m/s", "RFT-predicted forward speed over a cycle"),
+      summary_key("rft_wavelength_m", "m", "RFT prediction: the body wave's wavelength"),
+      summary_key("rft_wave_speed_m_s", "m/s", "RFT prediction: wave speed f * wavelength"),
+      summary_key("rft_wave_efficiency", "1", "RFT prediction: forward speed / wave speed"),
+      summary_key("rft_body_lengths_per_cycle", "1", "RFT prediction: forward speed / (f * body length)"),
+      summary_key("rft_A_over_lambda", "1", "RFT prediction: amplitude-to-wavelength ratio of the body shape"),
+      summary_key("rft_max_relative_force", "1",
+                  "largest |net force| / drag scale over the cycle's instants (the solve's residual)"),
+      summary_key("rft_max_relative_torque", "1",
+                  "largest |net torque| / (drag scale * L) over the cycle's instants (the residual)"),
+      summary_key("rft_converged", "", "whether the Newton solve met the tolerance at every step"),
+      summary_key("rft_solve_wall_s", "s", "wall-clock time of the quasi-static solve"),
+      summary_key("rft_segments", "", "segments of the predicted body (the robot's, or `segments`)"),
+      summary_key("rft_amplitude_rad", "rad", "beta0 of the prediction (the gait's, or calibrated for `segments`)"),
+  };
+  registry.add(std::move(info));
 }

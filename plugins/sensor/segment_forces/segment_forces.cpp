@@ -105,10 +105,25 @@ class SegmentForces : public SensorPlugin {
 
 SCINCUS_PLUGIN_LIBRARY(segment_forces) {
   using namespace scincus;
-  registry.add(PluginInfo{kind::kSensor, "segment_forces", "1.0",
-                          "the bed's force on each segment along and across its axis, averaged over the measured cycles",
-                          {real_param("rate_hz", 100.0, "Hz", "sampling rate of the series (0: every step)").range(0, 1e7)},
-                          [](const ParamSet& p) -> std::unique_ptr<PluginBase> {
-                            return std::make_unique<sensors::SegmentForces>(p);
-                          }});
+  PluginInfo info{kind::kSensor, "segment_forces", "1.0",
+                  "the bed's force on each segment along and across its axis, averaged over the measured cycles",
+                  {real_param("rate_hz", 100.0, "Hz", "sampling rate of the series (0: every step)").range(0, 1e7)},
+                  [](const ParamSet& p) -> std::unique_ptr<PluginBase> {
+                    return std::make_unique<sensors::SegmentForces>(p);
+                  }};
+  info.outputs = {
+      series_column("t_s", "s", "simulated time"),
+      series_column("along_N_<j>", "N", "force on segment j (1: head) along its axis, positive toward the head"),
+      series_column("across_N_<j>", "N", "force on segment j across its axis (positive to its left)"),
+      summary_key("segment_force_along_N", "N",
+                  "per segment, head first: mean force along the axis over the measured cycles (thrust > 0)"),
+      summary_key("segment_force_across_abs_N", "N", "per segment, head first: mean magnitude of the force across it"),
+      summary_key("segment_speed_along_abs_m_s", "m/s",
+                  "per segment, head first: mean speed of its centre along its axis"),
+      summary_key("segment_speed_across_abs_m_s", "m/s",
+                  "per segment, head first: mean speed of its centre across its axis"),
+      summary_key("robot_force_along_N", "N", "sum over the segments of segment_force_along_N"),
+      summary_key("robot_force_across_abs_N", "N", "sum over the segments of segment_force_across_abs_N"),
+  };
+  registry.add(std::move(info));
 }

@@ -74,7 +74,7 @@ SCINCUS_PLUGIN_LIBRARY(snapshots) {
                                "an extra floor to record for the renderer (the scene's rigid floors are recorded anyway)");
   floor.default_value.reset();
   floor.optional = true;
-  registry.add(PluginInfo{
+  PluginInfo info{
       kind::kSensor, "snapshots", "1.0",
       "compact binary snapshots of bodies and particles (DIR/snapshots/<name>.scsnap) for `scincus render`",
       {
@@ -84,5 +84,11 @@ SCINCUS_PLUGIN_LIBRARY(snapshots) {
                        "particle positions and speeds: compact (16-bit, 8 bytes a particle) or float32 (16 bytes)"),
           floor,
       },
-      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<sensors::Snapshots>(p); }});
+      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<sensors::Snapshots>(p); }};
+  info.outputs = {
+      summary_key("<instance>_file", "", "path of the snapshot file (with an output directory)"),
+      summary_key("<instance>_frames", "", "frames written: one at the start, then one every 1/rate_hz"),
+      output_file("snapshots/<instance>.scsnap", "binary snapshots of bodies and particles for `scincus render`"),
+  };
+  registry.add(std::move(info));
 }

@@ -197,10 +197,42 @@ class SwimSummary : public SensorPlugin {
 
 SCINCUS_PLUGIN_LIBRARY(swim_summary) {
   using namespace scincus;
-  registry.add(PluginInfo{kind::kSensor, "swim_summary", "1.0",
-                          "forward speed, wavelength, wave speed, wave efficiency, body lengths per cycle",
-                          {real_param("rate_hz", 200.0, "Hz", "sampling rate (0: every step)").range(0, 1e7)},
-                          [](const ParamSet& p) -> std::unique_ptr<PluginBase> {
-                            return std::make_unique<sensors::SwimSummary>(p);
-                          }});
+  PluginInfo info{kind::kSensor, "swim_summary", "1.0",
+                  "forward speed, wavelength, wave speed, wave efficiency, body lengths per cycle",
+                  {real_param("rate_hz", 200.0, "Hz", "sampling rate (0: every step)").range(0, 1e7)},
+                  [](const ParamSet& p) -> std::unique_ptr<PluginBase> {
+                    return std::make_unique<sensors::SwimSummary>(p);
+                  }};
+  info.outputs = {
+      series_column("t_s", "s", "simulated time"),
+      series_column("com_x_m", "m", "robot's centre of mass x"),
+      series_column("com_y_m", "m", "centre of mass y"),
+      series_column("com_z_m", "m", "centre of mass z"),
+      series_column("wavelength_m", "m", "body wave's wavelength: head-to-tail extent / wavelengths on the body"),
+      series_column("A_over_lambda", "1", "least-squares sine's amplitude over the wavelength"),
+      series_column("lift_N", "N", "vertical force the contacts put on the body"),
+      series_column("A_over_lambda_excursion", "1", "half the body's lateral range across its axis, over lambda"),
+      summary_key("net_displacement_body_lengths", "1", "centre-of-mass x travel over the whole run, in body lengths"),
+      summary_key("swim_summary_note", "", "why the values are null: the run is shorter than start-up plus one cycle"),
+      summary_key("measured_cycles", "", "whole cycles in the measurement window (0: the values are null)"),
+      summary_key("forward_speed_m_s", "m/s", "centre-of-mass displacement along +x over the window / its duration"),
+      summary_key("wavelength_m", "m", "the body wave's wavelength, averaged over the window"),
+      summary_key("wave_speed_m_s", "m/s", "f * wavelength"),
+      summary_key("wave_efficiency", "1", "forward speed / wave speed"),
+      summary_key("body_lengths_per_cycle", "1", "forward speed / (f * body length)"),
+      summary_key("mean_lift_N", "N", "mean vertical force the contact plugins put on the body"),
+      summary_key("forward_speed_per_cycle_m_s", "m/s", "per measured cycle, in order: the speed over that cycle"),
+      summary_key("wave_efficiency_per_cycle", "1",
+                  "per measured cycle, in order: its speed / (f * its mean wavelength)"),
+      summary_key("forward_speed_se_m_s", "m/s",
+                  "standard error of the per-cycle speeds (null with fewer than 2 cycles)"),
+      summary_key("wave_efficiency_se", "1", "standard error of the per-cycle wave efficiencies (null: < 2 cycles)"),
+      summary_key("min_wall_clearance_m", "m",
+                  "with a DEM bed: closest approach of any segment to any wall that is on"),
+      summary_key("min_wall_clearance_pd", "1", "with a DEM bed: the same in mean bead diameters"),
+      summary_key("min_wall_clearance_wall", "", "with a DEM bed: which wall (x_min, x_max, y_min, y_max, floor)"),
+      summary_key("min_wall_clearance_by_wall_m", "m",
+                  "with a DEM bed: closest approach to each wall, x_min, x_max, y_min, y_max, floor (null: off)"),
+  };
+  registry.add(std::move(info));
 }
