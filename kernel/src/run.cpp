@@ -146,6 +146,13 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
         write_file_atomically(options.output_dir + "/status", *text + "\n");
   };
 
+  // Where the time goes, for users and bench/full_swim: setup (a bed's
+  // preparation), then per phase of the steps (the clock read around each).
+  using Clock = std::chrono::steady_clock;
+  auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  double setup_wall_s = 0, gait_wall_s = 0, contacts_wall_s = 0, multibody_wall_s = 0, sensors_wall_s = 0;
+  const auto setup_start = Clock::now();
+
   // Setup errors are bad input (exit 2); nothing has run yet.
   for (auto* slot : all) {
     summary.set_writer(&slot->label);
@@ -172,6 +179,7 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
   long long particles = 0;
   for (auto& c : contacts) particles += dynamic_cast<ContactPlugin&>(*c.plugin).particle_count();
   if (particles > 0) summary.set("particles", particles);
+  setup_wall_s = seconds_since(setup_start);
 
   std::string not_checkpointable;
   for (auto* slot : all)
@@ -261,6 +269,7 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
         break;
       }
       if (checkpoint_every_steps > 0 && step > 0 && step % checkpoint_every_steps == 0) save_checkpoint();
+      auto phase_start = Clock::now();
       if (gait_plugin) {
         acting = &gait[0];
         summary.set_writer(&acting->label);
@@ -272,6 +281,8 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
           world.set_joint_target(actuated[j], angles[j]);
         }
       }
+      gait_wall_s += seconds_since(phase_start);
+      phase_start = Clock::now();
       for (size_t i = 0; i < contact_plugins.size(); ++i) {
         acting = &contacts[i];
         summary.set_writer(&acting->label);
@@ -281,13 +292,18 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
       }
       acting = nullptr;
       summary.set_writer(nullptr);
+      contacts_wall_s += seconds_since(phase_start);
+      phase_start = Clock::now();
       world.step_bodies();
       world.check_bodies();
+      multibody_wall_s += seconds_since(phase_start);
+      phase_start = Clock::now();
       for (size_t i = 0; i < sensor_plugins.size(); ++i) {
         acting = &sensors[i];
         summary.set_writer(&acting->label);
         sensor_plugins[i]->sample(world);
       }
+      sensors_wall_s += seconds_since(phase_start);
       acting = nullptr;
       summary.set_writer(nullptr);
       if (progress) progress->update(world.time_s(), particles * world.step_index());
@@ -321,6 +337,11 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
   summary.set("sim_time_s", world.time_s());
   summary.set("steps", world.step_index());
   summary.set("wall_s", wall_s);
+  summary.set("setup_wall_s", setup_wall_s);
+  summary.set("gait_wall_s", gait_wall_s);
+  summary.set("contacts_wall_s", contacts_wall_s);
+  summary.set("multibody_wall_s", multibody_wall_s);
+  summary.set("sensors_wall_s", sensors_wall_s);
   if (particles > 0 && wall_s > 0)
     summary.set("particle_steps_per_s", static_cast<double>(particles) * world.step_index() / wall_s);
   if (!failure.empty()) summary.set("error", failure);

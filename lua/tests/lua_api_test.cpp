@@ -125,7 +125,7 @@ for i = 1, 3 do
     assert(ca.x_m[k] == cb.x_m[k] and ca.y_m[k] == cb.y_m[k], "row " .. k .. " of run " .. i)
   end
   for key, v in pairs(a[i].summary) do
-    if key ~= "wall_s" and key ~= "particle_steps_per_s" and type(v) == "number" then
+    if not key:match("wall_s$") and key ~= "particle_steps_per_s" and type(v) == "number" then
       assert(v == b[i].summary[key] or (v ~= v and b[i].summary[key] ~= b[i].summary[key]), key)
     end
   end

@@ -32,12 +32,14 @@ CommandResult run_script(const std::string& dir, const std::string& name, const 
 }
 
 // Deep comparison of two result tables in Lua, ignoring what the wall clock
-// decides (wall_s, particle_steps_per_s, bed_prep_wall_s) and where each
+// decides (every key ending in wall_s, particle_steps_per_s) and where each
 // sweep wrote (out).
 // `tolerant` lists runs compared to a relative 2e-2 (a run resumed from a
 // checkpoint on a rigid floor, whose Bullet contact caches are not saved).
 const char* kCompareLua = R"LUA(
-local skip = {wall_s = true, particle_steps_per_s = true, bed_prep_wall_s = true, out = true}
+local skip = setmetatable({particle_steps_per_s = true, out = true}, {__index = function(_, k)
+  return type(k) == "string" and k:match("wall_s$") ~= nil
+end})
 local function same(x, y, path)
   if type(x) ~= type(y) then return false, path .. ": " .. type(x) .. " against " .. type(y) end
   if type(x) == "table" then
@@ -141,23 +143,24 @@ size_t count_of(const std::string& text, const std::string& what) {
   return n;
 }
 
-// A CSV's lines with one column (by header name) removed.
-std::vector<std::string> csv_without(const std::string& path, const std::string& column) {
+// A CSV's lines without the columns whose header ends in `suffix` (the
+// wall-clock figures: wall_s, setup_wall_s, contacts_wall_s, ...).
+std::vector<std::string> csv_without(const std::string& path, const std::string& suffix) {
   std::vector<std::string> out;
   std::stringstream in(read_text(path));
   std::string line;
-  int drop = -1;
+  std::vector<bool> drop;
   while (std::getline(in, line)) {
     std::vector<std::string> cells;
     std::stringstream ls(line);
     std::string cell;
     while (std::getline(ls, cell, ',')) cells.push_back(cell);
-    if (drop < 0)
-      for (size_t k = 0; k < cells.size(); ++k)
-        if (cells[k] == column) drop = static_cast<int>(k);
+    if (drop.empty())
+      for (const auto& name : cells)
+        drop.push_back(name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0);
     std::string kept;
     for (size_t k = 0; k < cells.size(); ++k)
-      if (static_cast<int>(k) != drop) kept += cells[k] + ",";
+      if (k >= drop.size() || !drop[k]) kept += cells[k] + ",";
     out.push_back(kept);
   }
   return out;

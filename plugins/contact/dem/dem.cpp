@@ -192,14 +192,14 @@ class Dem : public ContactPlugin {
     // Checked here, on the starting state, so that a resumed run (whose
     // particles move faster mid-run) passes the same check as its start.
     stable_dt_s_ = stable_dt_s(world);
-    rebuilds_at_start_ = engine_->stats().rebuilds;  // the bed preparation's are not the run's
+    stats_at_start_ = engine_->stats();  // the bed preparation's rebuilds and time are not the run's
   }
 
   double max_stable_dt_s(const World&) const override { return stable_dt_s_; }
 
   void save_state(StateWriter& out) const override {
     engine_->save_state(out);
-    out.value(rebuilds_at_start_);
+    out.value(stats_at_start_.rebuilds);
     out.value(next_snapshot_);
     out.value<std::int32_t>(snapshot_index_);
     // The bed as the run first had it (a resumed run loads it from the cache).
@@ -214,7 +214,7 @@ class Dem : public ContactPlugin {
 
   void load_state(StateReader& in) override {
     engine_->load_state(in);
-    in.value(rebuilds_at_start_);
+    in.value(stats_at_start_.rebuilds);
     in.value(next_snapshot_);
     snapshot_index_ = in.value<std::int32_t>();
     rep_.from_cache = in.value<bool>();
@@ -278,7 +278,11 @@ class Dem : public ContactPlugin {
     if (!engine_) return;
     const dem::EngineStats st = engine_->stats();
     Summary& s = world.summary();
-    s.set("dem_neighbor_rebuilds", st.rebuilds - rebuilds_at_start_);
+    s.set("dem_neighbor_rebuilds", st.rebuilds - stats_at_start_.rebuilds);
+    s.set("dem_pair_forces_wall_s", st.pair_forces_wall_s - stats_at_start_.pair_forces_wall_s);
+    s.set("dem_body_contacts_wall_s", st.body_contacts_wall_s - stats_at_start_.body_contacts_wall_s);
+    s.set("dem_neighbor_rebuild_wall_s", st.neighbor_rebuild_wall_s - stats_at_start_.neighbor_rebuild_wall_s);
+    s.set("dem_integration_wall_s", st.integration_wall_s - stats_at_start_.integration_wall_s);
     s.set("dem_pairs_per_particle", engine_->count() ? static_cast<double>(st.pairs) / engine_->count() : 0.0);
     s.set("dem_bytes_per_particle", engine_->count() ? static_cast<double>(st.bytes) / engine_->count() : 0.0);
     s.set("dem_kinetic_energy_J", st.kinetic_J);
@@ -739,7 +743,7 @@ class Dem : public ContactPlugin {
   double shell_start_ = NAN, shell_relaxed_ = NAN;
   Summary* summary_ = nullptr;
   double stable_dt_s_ = 0;
-  long long rebuilds_at_start_ = 0;
+  dem::EngineStats stats_at_start_;  // at the end of setup: the bed preparation's share
   // snapshots (snapshot_index_: frames written, next_snapshot_: when the next is due)
   double snapshot_every_ = 0, next_snapshot_ = 0, last_snapshot_time_s_ = NAN;
   int snapshot_index_ = 0;
@@ -839,6 +843,10 @@ SCINCUS_PLUGIN_LIBRARY(dem) {
       summary_key("dem_pairs_per_particle", "", "entries of the half neighbour list per particle, at the end"),
       summary_key("dem_bytes_per_particle", "", "heap the engine's arrays hold, in bytes, per particle"),
       summary_key("dem_kinetic_energy_J", "J", "translational + rotational kinetic energy of the particles at the end"),
+      summary_key("dem_pair_forces_wall_s", "s", "wall time of the run's particle-particle and wall forces"),
+      summary_key("dem_body_contacts_wall_s", "s", "wall time of the run's particle-body contacts"),
+      summary_key("dem_neighbor_rebuild_wall_s", "s", "wall time of the run's neighbour list rebuilds (with the sort)"),
+      summary_key("dem_integration_wall_s", "s", "wall time of the run's particle integration"),
       output_file("vtk/<instance>.pvd", "snapshot_format vtk or both: ParaView collection of the particle frames"),
       output_file("vtk/<instance>_<j>.vtp", "snapshot_format vtk or both: particles of frame j (from 000000)"),
       output_file("vtk/<instance>_bodies.pvd", "snapshot_format vtk or both, with bodies: collection of body frames"),

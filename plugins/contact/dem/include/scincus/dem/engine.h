@@ -37,6 +37,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -565,6 +566,10 @@ class Engine final : public EngineBase {
     EngineStats s;
     s.steps = steps_;
     s.rebuilds = rebuilds_;
+    s.pair_forces_wall_s = wall_pairs_s_;
+    s.body_contacts_wall_s = wall_bodies_s_;
+    s.neighbor_rebuild_wall_s = wall_rebuild_s_;
+    s.integration_wall_s = wall_integrate_s_;
     for (const auto& l : lists_) s.pairs += static_cast<long long>(l.i.size());
     double msum = 0;
     for (int i = 0; i < n_; ++i) {
@@ -629,7 +634,11 @@ class Engine final : public EngineBase {
   void run(int steps) override {
     for (auto& l : loads_) l = BodyLoad{};
     for (int s = 0; s < steps; ++s) {
-      if (need_rebuild_) rebuild();
+      if (need_rebuild_) {
+        const auto start = Clock::now();
+        rebuild();
+        wall_rebuild_s_ += seconds_between(start, Clock::now());
+      }
       step_once(s);
     }
     if (steps > 0)
@@ -1296,6 +1305,9 @@ class Engine final : public EngineBase {
     dmax.assign(T, 0.0);
     bad.assign(T, -1);
     const bool has_bodies = !bodies_.empty();
+    // Thread 0 reads the clock after each barrier: four reads a step.
+    const auto start = Clock::now();
+    Clock::time_point pairs_done, bodies_done;
 #pragma omp parallel num_threads(T)
     {
       const int t = omp_get_thread_num();
@@ -1306,13 +1318,19 @@ class Engine final : public EngineBase {
         pair_forces<false>(t);
       }
 #pragma omp barrier
+      if (t == 0) pairs_done = Clock::now();
       if (has_bodies) {
 #pragma omp single
         body_forces(substep);
         // implicit barrier after single
       }
+      if (t == 0) bodies_done = Clock::now();
       integrate(t, dmax[t], bad[t]);
     }
+    const auto integrated = Clock::now();
+    wall_pairs_s_ += seconds_between(start, pairs_done);
+    wall_bodies_s_ += seconds_between(pairs_done, bodies_done);
+    wall_integrate_s_ += seconds_between(bodies_done, integrated);
     ++steps_;
     time_ += cfg_.dt;
     double m = 0;
@@ -1408,6 +1426,11 @@ class Engine final : public EngineBase {
   double rmax_ = 0;
   double time_ = 0;
   long long steps_ = 0, rebuilds_ = 0;
+  using Clock = std::chrono::steady_clock;
+  static double seconds_between(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  }
+  double wall_pairs_s_ = 0, wall_bodies_s_ = 0, wall_rebuild_s_ = 0, wall_integrate_s_ = 0;
   bool need_rebuild_ = true;
   std::vector<double> x_, y_, z_, r_, vx_, vy_, vz_, wx_, wy_, wz_;
   std::vector<std::int32_t> id_;

@@ -120,6 +120,12 @@ struct EngineStats {
   double max_speed = 0;
   double mean_mass = 0;
   std::size_t bytes = 0;        // heap held by the engine's arrays
+  // Wall time spent in each phase of the steps since the engine was made
+  // (thread 0's clock; a phase includes waiting for the slowest thread).
+  double pair_forces_wall_s = 0;
+  double body_contacts_wall_s = 0;
+  double neighbor_rebuild_wall_s = 0;
+  double integration_wall_s = 0;
 };
 
 /// The bed as other plugins see it: World::find_service<dem::BedView>().
@@ -208,7 +214,8 @@ class EngineBase {
 /// plugin calls make_engine. Implement it with LawPluginT<Law> (engine.h).
 class LawPlugin : public PluginBase {
  public:
-  static constexpr int kAbi = 5;  // bump when EngineBase/BedView/BodyState change (5: particle_contacts)
+  // Bump when EngineBase/BedView/BodyState/EngineStats change (5: particle_contacts; 6: phase wall times).
+  static constexpr int kAbi = 6;
   virtual int abi() const { return kAbi; }
   virtual std::unique_ptr<EngineBase> make_engine(const EngineConfig& config) const = 0;
   virtual std::string description() const = 0;
