@@ -65,3 +65,8 @@ endforeach()
 get_property(plugin_targets GLOBAL PROPERTY SCINCUS_PLUGIN_TARGETS)
 add_custom_target(fast_tests)
 add_dependencies(fast_tests scincus_app ${plugin_targets} ${TEST_PLUGIN_TARGETS} ${FAST_TEST_EXECUTABLES})
+
+# The camera's unit tests reach into its renderer (the overlay's running figures).
+if(TARGET overlay_history_test)
+  target_link_libraries(overlay_history_test PRIVATE scincus_render_core)
+endif()

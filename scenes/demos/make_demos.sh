@@ -44,7 +44,7 @@ for demo in $demos; do
     impact_side)
       # docs/model.md §2: the sphere hits the bed, side view cut through its centre, coloured by speed
       "$SCINCUS" run scenes/impact_sphere.yaml --set sensors.snapshots.rate_hz=2000 --out "$OUT/impact"
-      "$SCINCUS" render "$OUT/impact" --view side --cutaway hide --color speed --speed-max 0.5 --no-plots \
+      "$SCINCUS" render "$OUT/impact" --view side --cutaway hide --color speed --speed-max 0.5 \
         --fps 25 --no-png --video "$OUT/impact_side.mp4" ;;
     *) echo "unknown demo '$demo'" >&2; exit 2 ;;
   esac

@@ -1079,7 +1079,7 @@ void plot_panel(const char* label, const std::vector<float>& t, const std::vecto
   dl->AddText(ImVec2(p0.x + 3, p0.y + 1), IM_COL32(200, 200, 200, 255), buf);
   std::snprintf(buf, sizeof buf, "%.3g", lo + pad);
   dl->AddText(ImVec2(p0.x + 3, p1.y - ImGui::GetFontSize() - 1), IM_COL32(200, 200, 200, 255), buf);
-  std::snprintf(buf, sizeof buf, "t = %.1f s", t1);
+  std::snprintf(buf, sizeof buf, "t = %.3g s", t1);  // a 0.05 s impact as well as a 10 s swim
   const ImVec2 ts = ImGui::CalcTextSize(buf);
   dl->AddText(ImVec2(p1.x - ts.x - 3, p1.y - ImGui::GetFontSize() - 1), IM_COL32(200, 200, 200, 255), buf);
 }
