@@ -173,6 +173,16 @@ class Dem : public ContactPlugin {
     }
     apply_inset(0.0);
     engine_->set_bodies(bodies_);
+    // After the preparation, which always runs every particle.
+    dem::SleepConfig sleep;
+    sleep.speed_m_s = p_.real("sleep_speed_m_s");
+    sleep.body_distance_m = p_.real("sleep_distance_pd") * pd_m_;
+    sleep.checks = static_cast<int>(p_.integer("sleep_checks"));
+    try {
+      engine_->set_sleep(sleep);
+    } catch (const InputError& e) {
+      throw p_.error("sleep_speed_m_s", e.what());
+    }
     // a resumed run computes it from the same starting bed, so its summary keeps the key's place
     if (poured_ && !bodies_.empty()) report_shell(world, "shell_packing_fraction_start", shell_start_);
 
@@ -283,6 +293,10 @@ class Dem : public ContactPlugin {
     s.set("dem_body_contacts_wall_s", st.body_contacts_wall_s - stats_at_start_.body_contacts_wall_s);
     s.set("dem_neighbor_rebuild_wall_s", st.neighbor_rebuild_wall_s - stats_at_start_.neighbor_rebuild_wall_s);
     s.set("dem_integration_wall_s", st.integration_wall_s - stats_at_start_.integration_wall_s);
+    if (p_.real("sleep_speed_m_s") > 0) {
+      s.set("dem_asleep_fraction_end", engine_->count() ? static_cast<double>(st.asleep) / engine_->count() : 0.0);
+      s.set("dem_asleep_fraction_mean", st.asleep_fraction_mean);
+    }
     s.set("dem_pairs_per_particle", engine_->count() ? static_cast<double>(st.pairs) / engine_->count() : 0.0);
     s.set("dem_bytes_per_particle", engine_->count() ? static_cast<double>(st.bytes) / engine_->count() : 0.0);
     s.set("dem_kinetic_energy_J", st.kinetic_J);
@@ -800,6 +814,16 @@ SCINCUS_PLUGIN_LIBRARY(dem) {
                     "fewest particles per OpenMP thread: smaller beds run on fewer threads than asked (a parallel "
                     "region costs more than the work below a few thousand particles)")
               .range(1, 1e9),
+          real_param("sleep_speed_m_s", 0, "m/s",
+                     "sleeping particles (an approximation; 0: off): slower than this for sleep_checks rebuilds in "
+                     "a row and far from every body, a particle is held at rest and costs no force or integration "
+                     "until a body or a faster neighbour wakes it (README: Sleeping particles)")
+              .at_least(0),
+          real_param("sleep_distance_pd", 6, "1",
+                     "sleeping: no particle sleeps within this many mean diameters of a body's bounding sphere")
+              .at_least(0),
+          int_param("sleep_checks", 4, "sleeping: consecutive slow neighbour rebuilds before a particle sleeps")
+              .range(1, 255),
           bool_param("remove_overlapping", true, "remove particles that overlap a body at the start"),
           choice_param("insertion", "auto", {"auto", "grow", "remove"},
                        "how bodies enter the bed at the start: grow = remove the particles whose centre is inside a "
@@ -847,6 +871,8 @@ SCINCUS_PLUGIN_LIBRARY(dem) {
       summary_key("dem_body_contacts_wall_s", "s", "wall time of the run's particle-body contacts"),
       summary_key("dem_neighbor_rebuild_wall_s", "s", "wall time of the run's neighbour list rebuilds (with the sort)"),
       summary_key("dem_integration_wall_s", "s", "wall time of the run's particle integration"),
+      summary_key("dem_asleep_fraction_end", "1", "with sleep_speed_m_s > 0: share of the particles asleep at the end"),
+      summary_key("dem_asleep_fraction_mean", "1", "with sleep_speed_m_s > 0: mean share asleep over the rebuilds"),
       output_file("vtk/<instance>.pvd", "snapshot_format vtk or both: ParaView collection of the particle frames"),
       output_file("vtk/<instance>_<j>.vtp", "snapshot_format vtk or both: particles of frame j (from 000000)"),
       output_file("vtk/<instance>_bodies.pvd", "snapshot_format vtk or both, with bodies: collection of body frames"),

@@ -276,6 +276,16 @@ class Engine final : public EngineBase {
   }
   const Params& params() const { return p_; }
 
+  void set_sleep(const SleepConfig& sleep) override {
+    if (sleep.speed_m_s > 0 && history_)
+      throw InputError("sleeping particles are not available with tangential history (the sleepers' contact "
+                       "history would be lost at a rebuild): use the viscous friction or no sleep");
+    if (sleep.checks < 1 || sleep.check_every_steps < 1 || !(sleep.body_distance_m >= 0))
+      throw InputError("sleeping particles: checks and check_every_steps must be at least 1, the body distance >= 0");
+    sleep_ = sleep;
+    if (sleep_.speed_m_s <= 0) std::fill(asleep_.begin(), asleep_.end(), std::uint8_t{0});
+    need_rebuild_ = true;
+  }
   void set_dt(double dt) override { cfg_.dt = dt; }
   double dt() const override { return cfg_.dt; }
   void set_gravity(const double g[3]) override { for (int k = 0; k < 3; ++k) cfg_.gravity[k] = g[k]; }
@@ -311,6 +321,8 @@ class Engine final : public EngineBase {
     tmp_.resize(n_);
     perm_.resize(n_);
     cellof_.resize(n_);
+    asleep_.assign(n_, 0);
+    slow_checks_.assign(n_, 0);
     need_rebuild_ = true;
   }
 
@@ -570,6 +582,8 @@ class Engine final : public EngineBase {
     s.body_contacts_wall_s = wall_bodies_s_;
     s.neighbor_rebuild_wall_s = wall_rebuild_s_;
     s.integration_wall_s = wall_integrate_s_;
+    for (int i = 0; i < n_; ++i) s.asleep += asleep_[i];
+    s.asleep_fraction_mean = sleep_check_count_ > 0 ? asleep_fraction_sum_ / sleep_check_count_ : 0.0;
     for (const auto& l : lists_) s.pairs += static_cast<long long>(l.i.size());
     double msum = 0;
     for (int i = 0; i < n_; ++i) {
@@ -634,8 +648,10 @@ class Engine final : public EngineBase {
   void run(int steps) override {
     for (auto& l : loads_) l = BodyLoad{};
     for (int s = 0; s < steps; ++s) {
+      if (sleeping() && steps_ % sleep_.check_every_steps == 0) need_rebuild_ = true;
       if (need_rebuild_) {
         const auto start = Clock::now();
+        if (sleeping()) update_sleep();
         rebuild();
         wall_rebuild_s_ += seconds_between(start, Clock::now());
       }
@@ -658,6 +674,12 @@ class Engine final : public EngineBase {
     out.value(need_rebuild_);
     for (const auto* a : {&x_, &y_, &z_, &r_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &x0_}) out.vector(*a);
     out.vector(id_);
+    if (sleeping()) {  // without sleep the state's format is unchanged
+      out.vector(asleep_);
+      out.vector(slow_checks_);
+      out.value(sleep_check_count_);
+      out.value(asleep_fraction_sum_);
+    }
     if (history_) save_history(out);  // the viscous law's state format is unchanged
   }
 
@@ -689,6 +711,18 @@ class Engine final : public EngineBase {
     p.id.swap(id);
     set_particles(p);  // memory order as saved: set_particles keeps it
     x0_.swap(arrays[10]);
+    if (sleeping()) {
+      std::vector<std::uint8_t> asleep, slow;
+      in.vector(asleep);
+      in.vector(slow);
+      if (asleep.size() != static_cast<std::size_t>(n) || slow.size() != static_cast<std::size_t>(n))
+        throw InputError("DEM checkpoint: sleep flags of another length than the particles (corrupt, or saved "
+                         "without sleep)");
+      asleep_.swap(asleep);
+      slow_checks_.swap(slow);
+      in.value(sleep_check_count_);
+      in.value(asleep_fraction_sum_);
+    }
     time_ = time;
     steps_ = steps;
     if (!need_rebuild) rebuild_list_at_reference();
@@ -790,6 +824,13 @@ class Engine final : public EngineBase {
         for (int k = 0; k < n; ++k) tmp_[k] = src[perm_[k]];
         src.swap(tmp_);
       }
+    if (sleeping())
+      for (auto* a : {&asleep_, &slow_checks_}) {
+        std::vector<std::uint8_t>& src = *a;
+        flags_tmp_.resize(n);
+        for (int k = 0; k < n; ++k) flags_tmp_[k] = src[perm_[k]];
+        src.swap(flags_tmp_);
+      }
     {
       std::vector<std::int32_t>& t = scratch_;
       t.resize(n);
@@ -810,6 +851,7 @@ class Engine final : public EngineBase {
     {
       const int t = omp_get_thread_num();
       build_pairs(t);
+      if (sleeping()) drop_sleeping_pairs(t);
       if (history_) apply_pair_history(t);
     }
     for (int t = 0; t < T; ++t) {
@@ -992,6 +1034,75 @@ class Engine final : public EngineBase {
   int cell_index(double px, double py, double pz) const {
     const int c[3] = {cell_coord(px, 0), cell_coord(py, 1), cell_coord(pz, 2)};
     return cell_of_coords(c);
+  }
+
+  bool sleeping() const { return sleep_.speed_m_s > 0; }
+
+  // Pairs of two sleepers feel nothing (neither moves): out of the list.
+  void drop_sleeping_pairs(int t) {
+    PairList& L = lists_[t];
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < L.i.size(); ++k) {
+      if (asleep_[L.i[k]] && asleep_[L.j[k]]) continue;
+      L.i[kept] = L.i[k];
+      L.j[kept] = L.j[k];
+      ++kept;
+    }
+    L.i.resize(kept);
+    L.j.resize(kept);
+  }
+
+  // Before a rebuild (SleepConfig): wakes and sleeps, from the state now and
+  // the list in use (it holds every touching pair: no particle has moved half
+  // a skin since it was built). Deterministic and independent of threads.
+  void update_sleep() {
+    const int n = n_;
+    const double vs2 = sleep_.speed_m_s * sleep_.speed_m_s;
+    std::vector<std::uint8_t>& fast = flags_tmp_;
+    fast.assign(n, 0);
+    for (int i = 0; i < n; ++i) {
+      const double v2 = vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i];
+      const double w2 = (wx_[i] * wx_[i] + wy_[i] * wy_[i] + wz_[i] * wz_[i]) * r_[i] * r_[i];
+      fast[i] = v2 > vs2 || w2 > vs2;
+    }
+    std::vector<std::uint8_t> wake(n, 0);
+    for (const BodyState& b : bodies_) {
+      double m[9], h[3];
+      detail::quat_to_matrix(b.q, m);
+      detail::shape_aabb_half(b, m, h);
+      const double reach = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]) + sleep_.body_distance_m + rmax_;
+      for (int i = 0; i < n; ++i) {
+        const double dx = x_[i] - b.pos[0], dy = y_[i] - b.pos[1], dz = z_[i] - b.pos[2];
+        if (dx * dx + dy * dy + dz * dz < reach * reach) wake[i] = 1;
+      }
+    }
+    for (const PairList& L : lists_)
+      for (std::size_t k = 0; k < L.i.size(); ++k) {
+        const int i = L.i[k], j = L.j[k];
+        if (asleep_[i] == asleep_[j]) continue;
+        const double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
+        const double rc = r_[i] + r_[j];
+        if (dx * dx + dy * dy + dz * dz >= rc * rc) continue;
+        if (asleep_[i] && fast[j]) wake[i] = 1;
+        if (asleep_[j] && fast[i]) wake[j] = 1;
+      }
+    long long asleep_now = 0;
+    for (int i = 0; i < n; ++i) {
+      if (wake[i] || fast[i]) {
+        asleep_[i] = 0;
+        slow_checks_[i] = 0;
+      } else if (!asleep_[i]) {
+        if (slow_checks_[i] < 255) ++slow_checks_[i];
+        if (slow_checks_[i] >= sleep_.checks) {
+          asleep_[i] = 1;
+          vx_[i] = vy_[i] = vz_[i] = 0;
+          wx_[i] = wy_[i] = wz_[i] = 0;
+        }
+      }
+      asleep_now += asleep_[i];
+    }
+    ++sleep_check_count_;
+    asleep_fraction_sum_ += n > 0 ? static_cast<double>(asleep_now) / n : 0.0;
   }
 
   void build_pairs(int t) {
@@ -1194,6 +1305,12 @@ class Engine final : public EngineBase {
             const double dist = detail::shape_distance(b, pl, nl) + b.inset;
             const double delta = r_[i] - dist;
             if (!(delta > 0)) continue;
+            if (asleep_[i]) {
+              // Its pairs with other sleepers are not in the list: rebuilt at the next step.
+              asleep_[i] = 0;
+              slow_checks_[i] = 0;
+              need_rebuild_ = true;
+            }
             const double n[3] = {m[0] * nl[0] + m[1] * nl[1] + m[2] * nl[2],
                                  m[3] * nl[0] + m[4] * nl[1] + m[5] * nl[2],
                                  m[6] * nl[0] + m[7] * nl[1] + m[8] * nl[2]};
@@ -1353,7 +1470,9 @@ class Engine final : public EngineBase {
     const double vmax2 = cfg_.max_speed * cfg_.max_speed;
     double dm = 0;
     int first_bad = -1;
+    const std::uint8_t* asleep = sleeping() ? asleep_.data() : nullptr;
     for (int i = a; i < b; ++i) {
+      if (asleep && asleep[i]) continue;  // held where it fell asleep, at rest
       double F[3] = {0, 0, 0}, Tq[3] = {0, 0, 0};
       for (int s = 0; s < T; ++s) {
         ForceBuffer& B = bufs_[s];
@@ -1431,6 +1550,10 @@ class Engine final : public EngineBase {
     return std::chrono::duration<double>(b - a).count();
   }
   double wall_pairs_s_ = 0, wall_bodies_s_ = 0, wall_rebuild_s_ = 0, wall_integrate_s_ = 0;
+  SleepConfig sleep_;
+  std::vector<std::uint8_t> asleep_, slow_checks_, flags_tmp_;  // per particle, memory order
+  long long sleep_check_count_ = 0;
+  double asleep_fraction_sum_ = 0;
   bool need_rebuild_ = true;
   std::vector<double> x_, y_, z_, r_, vx_, vy_, vz_, wx_, wy_, wz_;
   std::vector<std::int32_t> id_;

@@ -108,6 +108,23 @@ struct EngineConfig {
   bool wall_friction_body = false;  // container walls use mu_bp (else mu_pp)
 };
 
+/// Sleeping particles (an approximation, off unless speed_m_s > 0): at each
+/// neighbour rebuild a particle slower than speed_m_s (translation, and its
+/// rim's speed r |w|) for `checks` rebuilds in a row, farther than
+/// body_distance_m from every body's bounding sphere, falls asleep: its
+/// velocity is set to zero and it is neither integrated nor given pair forces
+/// with other sleepers, so a still bed costs only its neighbour lists. It
+/// wakes at a rebuild when a body's bounding sphere comes within
+/// body_distance_m or a touching awake neighbour is faster than speed_m_s,
+/// and at once when a body touches it. Rebuilds come at least every
+/// check_every_steps (counted from step 0). Not with tangential history.
+struct SleepConfig {
+  double speed_m_s = 0;        // 0: no particle sleeps
+  double body_distance_m = 0;  // m from a body's bounding sphere: never asleep closer
+  int checks = 4;              // consecutive slow rebuilds before sleeping
+  int check_every_steps = 200; // a rebuild (and check) at least this often, so a still bed also sleeps
+};
+
 /// Counters and energies (on demand; not in the hot loop).
 struct EngineStats {
   long long steps = 0;
@@ -126,6 +143,8 @@ struct EngineStats {
   double body_contacts_wall_s = 0;
   double neighbor_rebuild_wall_s = 0;
   double integration_wall_s = 0;
+  long long asleep = 0;                // particles asleep now (SleepConfig)
+  double asleep_fraction_mean = 0;     // mean over the sleep checks so far (0 without)
 };
 
 /// The bed as other plugins see it: World::find_service<dem::BedView>().
@@ -177,6 +196,8 @@ class EngineBase {
   virtual void set_gravity(const double g[3]) = 0;
   virtual void set_threads(int threads) = 0;
   virtual void set_container(const Container& c) = 0;
+  /// Throws InputError for a law with tangential history (SleepConfig).
+  virtual void set_sleep(const SleepConfig& sleep) = 0;
   /// Bodies the particles touch (replaces the previous set).
   virtual void set_bodies(const std::vector<BodyState>& bodies) = 0;
   /// Advances `steps` engine steps; bodies move kinematically meanwhile and
@@ -214,8 +235,9 @@ class EngineBase {
 /// plugin calls make_engine. Implement it with LawPluginT<Law> (engine.h).
 class LawPlugin : public PluginBase {
  public:
-  // Bump when EngineBase/BedView/BodyState/EngineStats change (5: particle_contacts; 6: phase wall times).
-  static constexpr int kAbi = 6;
+  // Bump when EngineBase/BedView/BodyState/EngineStats change (5: particle_contacts; 6: phase wall times;
+  // 7: sleeping particles).
+  static constexpr int kAbi = 7;
   virtual int abi() const { return kAbi; }
   virtual std::unique_ptr<EngineBase> make_engine(const EngineConfig& config) const = 0;
   virtual std::string description() const = 0;
