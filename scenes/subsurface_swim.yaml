@@ -16,6 +16,12 @@ params:
   relax_s: 0.05
   pd_m: 0.00587          # mean particle diameter
   fill_pd: 24
+  # The study's container and start. At this model's speed (0.23 m/s) one start-up and two
+  # measured cycles carry the nose into the front wall (the pre-run check warns); for two
+  # measured cycles clear of the walls: --set length_pd=220 --set start_x_m=0.30 (docs/results.md).
+  length_pd: 188
+  width_pd: 62
+  start_x_m: 0.45        # robot centre
 world:
   dt_s: 1.0e-5
   duration_s: "${relax_s + cycles / frequency_hz}"
@@ -23,7 +29,7 @@ robot:
   type: segmented
   segments: "${segments}"
   motion: fixed_depth
-  center_m: [0.45, "${31 * pd_m}", "${fill_pd * pd_m - depth_m - 0.027}"]
+  center_m: ["${start_x_m}", "${0.5 * width_pd * pd_m}", "${fill_pd * pd_m - depth_m - 0.027}"]
 gait:
   type: traveling_wave
   frequency_hz: "${frequency_hz}"
@@ -33,7 +39,7 @@ contacts:
   dem:
     law: {type: hertz_coulomb, k: 2.0e5, G_n: 5.0, mu_pp: "${mu_pp}", mu_bp: "${mu_bp}"}
     units: pd
-    container: [188, 62, 0]
+    container: ["${length_pd}", "${width_pd}", 0]
     fill_depth: "${fill_pd}"
     density_kg_m3: "${density_kg_m3}"
 sensors:
