@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "contact/dem/include/scincus/dem/bed.h"
 #include "contact/dem/include/scincus/dem/engine.h"
@@ -68,5 +69,30 @@ inline EngineConfig open_config(double dt) {
 }
 
 inline double mass(double r) { return sphere_mass(1060, r); }
+
+/// A bed poured and settled for `steps` on one thread, kept as a saved
+/// engine state to load at any thread count (pouring is chaotic and would
+/// amplify round-off), with its top (highest particle surface) and time.
+struct SettledBed {
+  std::string state;
+  double top_m = 0, t0_s = 0;
+};
+
+template <class Law>
+SettledBed settle_bed(const BedSpec& spec, const typename Law::Params& params, int steps) {
+  EngineConfig c;
+  c.container = spec.container;
+  Engine<Law> e(c, params);
+  e.set_particles(pour(spec));
+  e.run(steps);
+  SettledBed b;
+  const ParticleArrays q = e.particles();
+  for (std::size_t i = 0; i < q.size(); ++i) b.top_m = std::max(b.top_m, q.z[i] + q.radius[i]);
+  b.t0_s = e.time_s();
+  scincus::StateWriter out;
+  e.save_state(out);
+  b.state = out.buffer();
+  return b;
+}
 
 }  // namespace demtest

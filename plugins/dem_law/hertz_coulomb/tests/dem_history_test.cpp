@@ -169,27 +169,8 @@ namespace {
 // from its saved state at any thread count: pouring is chaotic and would
 // amplify round-off), then a sphere body pushed down into it at 0.1 m/s
 // while it swings along x; history on.
-struct SettledBed {
-  std::string state;
-  double top_m = 0, t0_s = 0;
-};
-
 const SettledBed& settled_bed() {
-  static const SettledBed bed = [] {
-    EngineConfig c;
-    c.container = small_bed().container;
-    Engine<HertzCoulomb> e(c, history_params(0.08));
-    e.set_particles(pour(small_bed()));
-    e.run(25000);
-    SettledBed b;
-    const ParticleArrays q = e.particles();
-    for (std::size_t i = 0; i < q.size(); ++i) b.top_m = std::max(b.top_m, q.z[i] + q.radius[i]);
-    b.t0_s = e.time_s();
-    scincus::StateWriter out;
-    e.save_state(out);
-    b.state = out.buffer();
-    return b;
-  }();
+  static const SettledBed bed = settle_bed<HertzCoulomb>(small_bed(), history_params(0.08), 25000);
   return bed;
 }
 

@@ -32,27 +32,8 @@ BedSpec long_bed() {
   return s;
 }
 
-struct SettledBed {
-  std::string state;
-  double top_m = 0, t0_s = 0;
-};
-
 const SettledBed& settled_bed() {
-  static const SettledBed bed = [] {
-    EngineConfig c;
-    c.container = long_bed().container;
-    Engine<HertzCoulomb> e(c, HertzCoulomb::Params{});
-    e.set_particles(pour(long_bed()));
-    e.run(30000);
-    SettledBed b;
-    const ParticleArrays q = e.particles();
-    for (std::size_t i = 0; i < q.size(); ++i) b.top_m = std::max(b.top_m, q.z[i] + q.radius[i]);
-    b.t0_s = e.time_s();
-    scincus::StateWriter out;
-    e.save_state(out);
-    b.state = out.buffer();
-    return b;
-  }();
+  static const SettledBed bed = settle_bed<HertzCoulomb>(long_bed(), HertzCoulomb::Params{}, 30000);
   return bed;
 }
 
