@@ -92,12 +92,15 @@ void print_text_decls(const std::vector<ParamDecl>& decls, int indent) {
   }
 }
 
+// Where an output goes, in one word: "series", "summary", "file".
+std::string output_place(OutputKind kind) {
+  return kind == OutputKind::SeriesColumn ? "series" : kind == OutputKind::SummaryKey ? "summary" : "file";
+}
+
 void print_text_outputs(const std::vector<OutputDecl>& outputs, int indent) {
-  for (const auto& o : outputs) {
-    const char* where = o.kind == OutputKind::SeriesColumn ? "series " : o.kind == OutputKind::SummaryKey ? "summary "
-                                                                                                       : "file ";
-    print_wrapped(where + o.name + (o.unit.empty() ? "" : "  (" + o.unit + ")") + ": " + o.doc, indent);
-  }
+  for (const auto& o : outputs)
+    print_wrapped(output_place(o.kind) + " " + o.name + (o.unit.empty() ? "" : "  (" + o.unit + ")") + ": " + o.doc,
+                  indent);
 }
 
 // ---- Markdown: the READMEs' table
@@ -125,11 +128,8 @@ std::string markdown_params_table(const std::vector<ParamDecl>& decls) {
 // Names go in code spans: "<j>" would otherwise read as an HTML tag.
 std::string markdown_outputs_table(const std::vector<OutputDecl>& outputs) {
   std::string out = "| output | unit | meaning |\n| --- | --- | --- |\n";
-  for (const auto& o : outputs) {
-    const char* where = o.kind == OutputKind::SeriesColumn ? "series" : o.kind == OutputKind::SummaryKey ? "summary"
-                                                                                                      : "file";
-    out += std::string("| ") + where + " `" + cell(o.name) + "` | " + cell(o.unit) + " | " + cell(o.doc) + " |\n";
-  }
+  for (const auto& o : outputs)
+    out += "| " + output_place(o.kind) + " `" + cell(o.name) + "` | " + cell(o.unit) + " | " + cell(o.doc) + " |\n";
   return out;
 }
 
