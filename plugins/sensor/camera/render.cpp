@@ -1105,7 +1105,7 @@ void Renderer::Impl::build_overlay(const OverlayRequest& r, int tile) {
       ImGui::SetWindowFontScale(static_cast<float>(s.font_scale));
     }
     if (!s.label.empty()) ImGui::TextUnformatted(s.label.c_str());
-    if (s.time) ImGui::Text("t = %.2f s", r.t);
+    if (s.time) ImGui::Text(r.t < 1 ? "t = %.4f s" : "t = %.2f s", r.t);  // an impact lasts 0.05 s
     if (s.frequency && r.has_gait) ImGui::Text("f = %.2f Hz", r.f);
     if (s.speed && r.has_gait) {
       if (std::isfinite(r.speed)) ImGui::Text("v_x = %+.2f cm/s (last cycle)", 100 * r.speed);
