@@ -19,16 +19,19 @@ for demo in $demos; do
       "$SCINCUS" run scenes/demos/rigid_floor_swim.yaml --out "$OUT/rigid_floor"
       cp "$OUT/rigid_floor/camera.mp4" "$OUT/rigid_floor.mp4" ;;
     subsurface_top)
-      # docs/model.md §6.1 seen from above: the particles above the robot cut away
-      "$SCINCUS" run scenes/subsurface_swim_reduced.yaml --set sensors.snapshots.rate_hz=30 \
-        --out "$OUT/subsurface"
-      "$SCINCUS" render "$OUT/subsurface" --view top --cutaway hide --xray --no-png \
+      # docs/model.md §6.1 seen from above: the particles above the robot cut away. The robot
+      # buried 2 cm deep (its top; the study's depth is 4 cm): the run surface_vs_buried shares,
+      # so the granular demos cost two reduced swims, not three
+      [ -d "$OUT/buried" ] || "$SCINCUS" run scenes/subsurface_swim_reduced.yaml --set depth_m=0.02 \
+        --set sensors.snapshots.rate_hz=30 --out "$OUT/buried"
+      "$SCINCUS" render "$OUT/buried" --view top --cutaway hide --xray --no-png \
         --video "$OUT/subsurface_top.mp4" ;;
     surface_vs_buried)
       # docs/model.md §6.8: laid on the surface against buried 2 cm deep (less than the robot's height)
-      "$SCINCUS" run scenes/surface_swim_reduced.yaml --set sensors.snapshots.rate_hz=30 --out "$OUT/surface"
-      "$SCINCUS" run scenes/subsurface_swim_reduced.yaml --set depth_m=0.02 --set sensors.snapshots.rate_hz=30 \
-        --out "$OUT/buried"
+      [ -d "$OUT/surface" ] || "$SCINCUS" run scenes/surface_swim_reduced.yaml --set sensors.snapshots.rate_hz=30 \
+        --out "$OUT/surface"
+      [ -d "$OUT/buried" ] || "$SCINCUS" run scenes/subsurface_swim_reduced.yaml --set depth_m=0.02 \
+        --set sensors.snapshots.rate_hz=30 --out "$OUT/buried"
       "$SCINCUS" render "$OUT/surface" "$OUT/buried" --view perspective --cutaway fade \
         --label "surface start" --label "buried 2 cm" --title "surface vs buried start" \
         --no-png --video "$OUT/surface_vs_buried.mp4" ;;
