@@ -2,7 +2,7 @@
 //
 //   dem_throughput [--data FILE.data | --particles N] [--steps S] [--threads T]
 //                  [--dt 1e-5] [--skin 4e-4] [--law hertz_coulomb|linear_spring]
-//                  [--no-cache] [--tile NX NY]
+//                  [--tangential viscous|history] [--no-cache] [--tile NX NY]
 //
 // --data loads a LAMMPS sphere data file (the LAMMPS/LIGGGHTS decks' bed1x.data: container =
 // the file's box, walls on all six faces, as in those decks); --tile NX NY
@@ -22,6 +22,7 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <type_traits>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -53,6 +54,7 @@ static int run(int argc, char** argv) {
   double dt = 1e-5, skin = 4e-4;
   bool cache = true;
   int tile_x = 1, tile_y = 1;
+  std::string tangential = "viscous";
   for (int a = 1; a < argc; ++a) {
     std::string k = argv[a];
     auto val = [&]() -> std::string {
@@ -68,11 +70,19 @@ static int run(int argc, char** argv) {
     else if (k == "--no-cache") cache = false;
     else if (k == "--tile") { tile_x = std::atoi(val().c_str()); tile_y = std::atoi(val().c_str()); }
     else if (k == "--law") val();
+    else if (k == "--tangential") tangential = val();
     else { std::fprintf(stderr, "unknown argument %s\n", k.c_str()); return 2; }
   }
   if (data.empty() && want <= 0) { std::fprintf(stderr, "give --data FILE or --particles N\n"); return 2; }
   const long rss0 = rss_bytes();
   typename Law::Params lp;
+  if (tangential == "history") {
+    if constexpr (std::is_same_v<Law, HertzCoulomb>) lp.history = true;
+    else { std::fprintf(stderr, "--tangential history: hertz_coulomb only\n"); return 2; }
+  } else if (tangential != "viscous") {
+    std::fprintf(stderr, "--tangential: viscous or history\n");
+    return 2;
+  }
   EngineConfig cfg;
   cfg.dt = dt;
   cfg.skin = skin;
