@@ -14,7 +14,8 @@
 // Prints one JSON line: particles, steps, threads, wall_s, particle_steps_per_s,
 // bytes_per_particle (heap held by the engine's arrays, counted exactly),
 // rss_bytes_per_particle (resident-set growth from before the bed was
-// loaded), neighbour rebuilds and pairs, kinetic energy at start and end.
+// loaded), neighbour rebuilds and pairs, kinetic energy at start and end,
+// and the wall time of the pair forces, rebuilds and integration.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -139,22 +140,29 @@ static int run(int argc, char** argv) {
   parts = ParticleArrays();
   const double ke0 = e.stats().kinetic_J;
   e.run(1);  // first neighbour build, outside the timing
-  const long long rb0 = e.stats().rebuilds;
+  const EngineStats before = e.stats();
+  const long long rb0 = before.rebuilds;
   const auto t0 = std::chrono::steady_clock::now();
   e.run(steps);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const long rss1 = rss_bytes();
   const EngineStats st = e.stats();
   const int n = e.count();
+  // JSON has no NaN: a loaded bed's packing fraction is not computed.
+  char packing[32] = "null";
+  if (std::isfinite(phi)) std::snprintf(packing, sizeof packing, "%.4f", phi);
+  const std::string packing_text = packing;
   std::printf(
       "{\"particles\": %d, \"steps\": %d, \"threads\": %d, \"wall_s\": %.4f, \"particle_steps_per_s\": %.4g, "
       "\"bytes_per_particle\": %.1f, \"rss_bytes_per_particle\": %.1f, \"rebuilds\": %lld, \"pairs_per_particle\": %.3f, "
       "\"ke_start_J\": %.8g, \"ke_end_J\": %.8g, \"law\": \"%s\", \"dt_s\": %g, \"skin_m\": %g, \"bed\": \"%s\", "
-      "\"bed_prep_wall_s\": %.2f, \"bed_from_cache\": %s, \"packing_fraction\": %.4f}\n",
+      "\"bed_prep_wall_s\": %.2f, \"bed_from_cache\": %s, \"packing_fraction\": %s, \"pair_forces_wall_s\": %.4f, "
+      "\"neighbor_rebuild_wall_s\": %.4f, \"integration_wall_s\": %.4f}\n",
       n, steps, threads, wall, static_cast<double>(n) * steps / wall, static_cast<double>(st.bytes) / n,
       static_cast<double>(rss1 - rss0) / n, st.rebuilds - rb0, static_cast<double>(st.pairs) / n, ke0,
       st.kinetic_J, Law::kName, dt, skin, data.empty() ? "prepared" : data.c_str(), prep_s,
-      from_cache ? "true" : "false", phi);
+      from_cache ? "true" : "false", packing_text.c_str(), st.pair_forces_wall_s - before.pair_forces_wall_s,
+      st.neighbor_rebuild_wall_s - before.neighbor_rebuild_wall_s, st.integration_wall_s - before.integration_wall_s);
   return 0;
 }
 
