@@ -15,7 +15,8 @@
 // bytes_per_particle (heap held by the engine's arrays, counted exactly),
 // rss_bytes_per_particle (resident-set growth from before the bed was
 // loaded), neighbour rebuilds and pairs, kinetic energy at start and end,
-// and the wall time of the pair forces, rebuilds and integration.
+// the wall time of the pair forces, rebuilds and integration, and a checksum
+// of the end state.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -45,6 +46,20 @@ static long rss_bytes() {
 static void mkdirs(const std::string& path) {
   for (std::size_t i = 1; i <= path.size(); ++i)
     if (i == path.size() || path[i] == '/') mkdir(path.substr(0, i).c_str(), 0755);
+}
+
+// FNV-1a over the bytes of the end state (positions, velocities, angular
+// velocities, in id order): equal checksums mean the same state bit for bit,
+// so a faster path can be checked against the plain one from this benchmark.
+static unsigned long long state_checksum(const ParticleArrays& p) {
+  unsigned long long h = 1469598103934665603ull;
+  for (const auto* a : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz})
+    for (double v : *a) {
+      unsigned char b[sizeof v];
+      std::memcpy(b, &v, sizeof v);
+      for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
+    }
+  return h;
 }
 
 template <class Law>
@@ -148,6 +163,7 @@ static int run(int argc, char** argv) {
   const long rss1 = rss_bytes();
   const EngineStats st = e.stats();
   const int n = e.count();
+  const unsigned long long checksum = state_checksum(e.particles());
   // JSON has no NaN: a loaded bed's packing fraction is not computed.
   char packing[32] = "null";
   if (std::isfinite(phi)) std::snprintf(packing, sizeof packing, "%.4f", phi);
@@ -157,12 +173,12 @@ static int run(int argc, char** argv) {
       "\"bytes_per_particle\": %.1f, \"rss_bytes_per_particle\": %.1f, \"rebuilds\": %lld, \"pairs_per_particle\": %.3f, "
       "\"ke_start_J\": %.8g, \"ke_end_J\": %.8g, \"law\": \"%s\", \"dt_s\": %g, \"skin_m\": %g, \"bed\": \"%s\", "
       "\"bed_prep_wall_s\": %.2f, \"bed_from_cache\": %s, \"packing_fraction\": %s, \"pair_forces_wall_s\": %.4f, "
-      "\"neighbor_rebuild_wall_s\": %.4f, \"integration_wall_s\": %.4f}\n",
+      "\"neighbor_rebuild_wall_s\": %.4f, \"integration_wall_s\": %.4f, \"state_checksum\": \"%016llx\"}\n",
       n, steps, threads, wall, static_cast<double>(n) * steps / wall, static_cast<double>(st.bytes) / n,
       static_cast<double>(rss1 - rss0) / n, st.rebuilds - rb0, static_cast<double>(st.pairs) / n, ke0,
       st.kinetic_J, Law::kName, dt, skin, data.empty() ? "prepared" : data.c_str(), prep_s,
       from_cache ? "true" : "false", packing_text.c_str(), st.pair_forces_wall_s - before.pair_forces_wall_s,
-      st.neighbor_rebuild_wall_s - before.neighbor_rebuild_wall_s, st.integration_wall_s - before.integration_wall_s);
+      st.neighbor_rebuild_wall_s - before.neighbor_rebuild_wall_s, st.integration_wall_s - before.integration_wall_s, checksum);
   return 0;
 }
 

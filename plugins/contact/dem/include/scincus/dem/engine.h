@@ -638,6 +638,7 @@ class Engine final : public EngineBase {
     for (const auto& l : lists_)
       b += (l.i.capacity() + l.j.capacity()) * 4 + (l.hx.capacity() + l.hy.capacity() + l.hz.capacity()) * 8;
     for (const auto& w : wall_xi_) for (const auto& c : w) b += c.capacity() * sizeof(double);
+    b += wall_xi_set_.capacity() + asleep_.capacity() + slow_checks_.capacity() + flags_tmp_.capacity();
     for (const auto& v : body_xi_) b += v.capacity() * sizeof(BodyContactXi);
     for (const auto& v : body_xi_next_) b += v.capacity() * sizeof(BodyContactXi);
     b += carry_.capacity() * sizeof(PairXi) * 2 + carry_start_.capacity() * 4;
@@ -824,6 +825,7 @@ class Engine final : public EngineBase {
         for (int k = 0; k < n; ++k) tmp_[k] = src[perm_[k]];
         src.swap(tmp_);
       }
+    if (history_) index_wall_history();
     if (sleeping())
       for (auto* a : {&asleep_, &slow_checks_}) {
         std::vector<std::uint8_t>& src = *a;
@@ -916,6 +918,20 @@ class Engine final : public EngineBase {
         if (!history_ || !wall_on(s)) v.clear();
         else if (static_cast<int>(v.size()) != n_) v.assign(n_, 0.0);
       }
+    index_wall_history();
+  }
+
+  // Bit `slot` of wall_xi_set_[i]: particle i may hold a wall spring there
+  // (clear: its xi is exactly zero). The integration then touches a
+  // particle's six wall springs only where one is loaded, not every step.
+  void index_wall_history() {
+    wall_xi_set_.assign(history_ ? n_ : 0, 0);
+    if (!history_) return;
+    for (int s = 0; s < 6; ++s) {
+      if (wall_xi_[s][0].size() != static_cast<std::size_t>(n_)) continue;
+      for (int i = 0; i < n_; ++i)
+        if (wall_xi_[s][0][i] != 0 || wall_xi_[s][1][i] != 0) wall_xi_set_[i] |= std::uint8_t(1u << s);
+    }
   }
 
   // Counting sort of scratch_carry_ by `a` into carry_ / carry_start_.
@@ -1017,6 +1033,7 @@ class Engine final : public EngineBase {
       for (int t = 0; t < static_cast<int>(lists_.size()); ++t) apply_pair_history(t);
     }
     for (int s = 0; s < 6; ++s) for (int c = 0; c < 2; ++c) wall_xi_[s][c].swap(walls[s][c]);
+    index_wall_history();
     body_xi_.swap(bodies);
     body_xi_next_.assign(body_xi_.size(), {});
   }
@@ -1384,11 +1401,15 @@ class Engine final : public EngineBase {
     const double r = r_[i];
     const double delta = r - sign * (pos[axis] - plane);
     const int c1 = (axis + 1) % 3, c2 = (axis + 2) % 3;
-    if (history_ && !(delta > 0)) {
-      wall_xi_[slot][0][i] = 0;
-      wall_xi_[slot][1][i] = 0;
+    const std::uint8_t bit = std::uint8_t(1u << slot);
+    if (!(delta > 0)) {
+      if (history_ && (wall_xi_set_[i] & bit)) {
+        wall_xi_[slot][0][i] = 0;
+        wall_xi_[slot][1][i] = 0;
+        wall_xi_set_[i] &= std::uint8_t(~bit);
+      }
+      return;
     }
-    if (!(delta > 0)) return;
     double n[3] = {0, 0, 0};
     n[axis] = sign;
     const double a = r - 0.5 * delta;
@@ -1401,12 +1422,15 @@ class Engine final : public EngineBase {
     if constexpr (detail::HasTangentialSpring<Law>::value) {
       if (history_) {
         double xi[3] = {0, 0, 0};
-        xi[c1] = wall_xi_[slot][0][i];
-        xi[c2] = wall_xi_[slot][1][i];
+        if (wall_xi_set_[i] & bit) {
+          xi[c1] = wall_xi_[slot][0][i];
+          xi[c2] = wall_xi_[slot][1][i];
+        }
         scalar_contact_history<Law>(p_, delta, n, lever, vrel, r, sphere_mass(cfg_.density, r), mu, cfg_.dt, xi, f,
                                     t);
         wall_xi_[slot][0][i] = xi[c1];
         wall_xi_[slot][1][i] = xi[c2];
+        wall_xi_set_[i] |= bit;
         for (int k = 0; k < 3; ++k) { F[k] += f[k]; T[k] += t[k]; }
         return;
       }
@@ -1536,6 +1560,7 @@ class Engine final : public EngineBase {
   bool history_ = false;
   // contact history (empty unless history_)
   std::vector<double> wall_xi_[6][2];  // [slot][in-plane component][particle, memory order]
+  std::vector<std::uint8_t> wall_xi_set_;  // per particle, bit slot: wall_xi_[slot] may be nonzero
   std::vector<std::vector<BodyContactXi>> body_xi_, body_xi_next_;  // per body, sorted by id
   std::vector<PairXi> carry_, scratch_carry_;  // touching pairs' xi between a list and the next
   std::vector<std::int32_t> carry_start_;      // carry_ index by the smaller id
