@@ -8,7 +8,9 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,43 @@ struct SceneArgs {
   std::string resume_dir;
 };
 
+// Under mpirun (or srun) every process runs this program. The process
+// count and this one's rank, from the launcher's environment (Open MPI,
+// MPICH/PMI, Slurm); {0, 1} when not launched so.
+struct MpiLaunch {
+  int rank = 0, size = 1;
+};
+
+MpiLaunch mpi_launch_from_environment() {
+  const char* pairs[][2] = {{"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"},
+                            {"PMI_RANK", "PMI_SIZE"},
+                            {"SLURM_PROCID", "SLURM_STEP_NUM_TASKS"}};
+  for (const auto& p : pairs) {
+    const char* r = std::getenv(p[0]);
+    const char* n = std::getenv(p[1]);
+    if (r && n) return {std::atoi(r), std::max(1, std::atoi(n))};
+  }
+  return {};
+}
+
+// A scene runs over several processes only through a plugin that divides
+// its work among them (PluginInfo::multi_process); otherwise each process
+// would run the whole scene again.
+void check_mpi_launch(const scincus::ResolvedScene& scene, const scincus::Registry& registry, const MpiLaunch& mpi) {
+  if (mpi.size <= 1) return;
+  std::string names;
+  for (const auto& c : scene.contacts) {
+    const scincus::PluginInfo* info = registry.find(scincus::kind::kContact, c->type_name);
+    if (info && info->multi_process) return;
+    names += (names.empty() ? "" : ", ") + c->type_name;
+  }
+  throw scincus::InputError(scene.source_path + ": " + std::to_string(mpi.size) +
+                            " MPI processes were started, but this scene's contact plugins (" +
+                            (names.empty() ? std::string("none") : names) +
+                            ") run in one process: use contacts: lammps_bed to spread the bed over processes, or "
+                            "run without mpirun");
+}
+
 int command_run(const SceneArgs& args, const std::vector<std::string>& plugin_path, bool check_only, bool quiet) {
   // First of all: a signal while the plugins load or the scene resolves
   // asks the run to stop before its first step instead of killing it.
@@ -58,8 +97,30 @@ int command_run(const SceneArgs& args, const std::vector<std::string>& plugin_pa
     std::printf("%s: ok\n", args.scene.c_str());
     return 0;
   }
+  const MpiLaunch mpi = mpi_launch_from_environment();
+  check_mpi_launch(resolved, registry, mpi);
   scincus::RunOptions options;
   options.output_dir = !args.resume_dir.empty() ? args.resume_dir : args.out.empty() ? "runs/" + resolved.name : args.out;
+  // The first process writes the run's outputs; the others write theirs
+  // (the same) to a temporary folder, removed at the end, and log errors only.
+  std::string scratch;
+  if (mpi.rank > 0) {
+    const char* tmp = std::getenv("TMPDIR");
+    std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/scincus-rank" + std::to_string(mpi.rank) + "-XXXXXX";
+    if (!mkdtemp(pattern.data())) throw scincus::InputError("cannot create a temporary folder for MPI rank " +
+                                                             std::to_string(mpi.rank) + ": " + std::strerror(errno));
+    scratch = pattern;
+    options.output_dir = scratch;
+    quiet = true;
+    scincus::set_log_threshold(scincus::LogLevel::Error);
+  }
+  struct RemoveScratch {
+    const std::string& dir;
+    ~RemoveScratch() {
+      std::error_code ec;
+      if (!dir.empty()) std::filesystem::remove_all(dir, ec);
+    }
+  } remove_scratch{scratch};
   options.resume = !args.resume_dir.empty();
   options.checkpoint_every_s = args.checkpoint_every_s;
   options.stop_at_s = args.stop_at_s;

@@ -20,7 +20,8 @@ list(SORT TEST_SOURCES)
 set(SLOW_TEST_EXECUTABLES slurm_sweep_test out_of_tree_plugin_test floor_run_test dem_engine_test
     dem_interrupt_test
     dem_scene_test dem_checkpoint_test impact_scene_test substep_convergence_test swim_test
-    rft_scenes_test lua_scripts_test render_test declared_outputs_test dem_sleep_test dem_repose_test)
+    rft_scenes_test lua_scripts_test render_test declared_outputs_test dem_sleep_test dem_repose_test
+    lammps_bed_test)
 foreach(src ${TEST_SOURCES})
   get_filename_component(test_name ${src} NAME_WE)
   get_filename_component(test_dir ${src} DIRECTORY)

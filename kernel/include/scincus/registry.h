@@ -44,6 +44,10 @@ struct SCINCUS_API PluginInfo {
   PluginFactory factory;
   /// What it writes (series columns, summary keys, files), for the reference.
   std::vector<OutputDecl> outputs{};
+  /// One run spread over several MPI processes (`mpirun -np N scincus run`):
+  /// the plugin divides its work among them while every other plugin runs
+  /// the same on each. A scene with no such plugin is refused under mpirun.
+  bool multi_process = false;
   std::string library{};  // filled by the loader: the file it came from
 };
 

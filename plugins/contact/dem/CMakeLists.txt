@@ -10,4 +10,10 @@ target_compile_options(scincus_dem_engine INTERFACE -O3 -fno-math-errno
   $<$<BOOL:${SCINCUS_DEM_NATIVE}>:-march=native>)
 install(DIRECTORY include/scincus DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-scincus_add_plugin(dem SOURCES dem.cpp LIBRARIES scincus_dem_engine scincus_locomotion scincus_interop)
+# The scene side (dem.cpp) as a library of its own: the dem plugin and the
+# plugins built on it (contact/lammps_bed) each link it.
+add_library(scincus_dem_contact STATIC dem.cpp)
+set_target_properties(scincus_dem_contact PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+target_link_libraries(scincus_dem_contact PUBLIC scincus scincus_dem_engine scincus_locomotion scincus_interop)
+scincus_add_plugin(dem SOURCES dem_plugin.cpp LIBRARIES scincus_dem_contact)

@@ -14,6 +14,7 @@
 
 #include "scincus/dem/bed.h"
 #include "scincus/dem/body_shell.h"
+#include "scincus/dem/dem_contact.h"
 #include "scincus/dem/engine.h"  // geometry helpers (detail::shape_distance)
 #include "scincus/dem/types.h"
 #include "scincus/interop/lammps_dump.h"
@@ -58,8 +59,8 @@ BodyState body_state(const World& world, BodyHandle h) {
 
 class Dem : public ContactPlugin {
  public:
-  bool supports_checkpoint() const override { return true; }
-  explicit Dem(const ParamSet& p) : p_(p) {}
+  bool supports_checkpoint() const override { return hooks_.checkpoints; }
+  Dem(const ParamSet& p, DemEngineHooks hooks) : p_(p), hooks_(std::move(hooks)) {}
 
   void setup(World& world) override {
     const ParamSet& lawset = p_.plugin("law");
@@ -123,7 +124,9 @@ class Dem : public ContactPlugin {
     cfg.dt = world.dt_s() / substeps_;
     const Vec3 g = world.gravity_m_s2();
     for (int k = 0; k < 3; ++k) cfg.gravity[k] = g[k];
-    engine_ = law_->make_engine(cfg);
+    engine_config_ = cfg;
+    engine_ = hooks_.make_engine ? hooks_.make_engine(world, cfg, lawset) : law_->make_engine(cfg);
+    if (!hooks_.engine_name.empty()) world.summary().set("dem_engine", hooks_.engine_name);
 
     // --- particles ---
     const auto& list = p_.records("particles");
@@ -317,6 +320,14 @@ class Dem : public ContactPlugin {
  private:
   void prepare(World& world, const dem::Container& c, const std::vector<double>& diam,
                const std::vector<double>& frac, double gmag) {
+    // Another engine gets the bed that the law's own engine pours: the same
+    // bed, and the same cache, whichever engine then steps it.
+    std::unique_ptr<EngineBase> own_pour;
+    EngineBase* pour = engine_.get();
+    if (hooks_.make_engine) {
+      own_pour = law_->make_engine(engine_config_);
+      pour = own_pour.get();
+    }
     BedSpec s;
     s.container = c;
     s.fill_depth = fill_m_;
@@ -331,7 +342,7 @@ class Dem : public ContactPlugin {
     s.settle_min_s = p_.real("settle_min_s");
     s.settle_max_s = p_.real("settle_max_s");
     s.relax_s = p_.real("relax_s");
-    s.law = engine_->bed_law_description();
+    s.law = pour->bed_law_description();
     s.threads = world.threads();
     const std::string key = dem::bed_key(s);
     const bool cache = p_.boolean("cache");
@@ -340,31 +351,42 @@ class Dem : public ContactPlugin {
     cache_path_ = cache ? dir + "/" + dem::cache_file_name(key) : "";
     ParticleArrays parts;
     std::string why;
-    if (cache && dem::load_bed(cache_path_, key, parts, rep_, &why)) {
-      engine_->set_particles(parts);
-      world.log(World::LogLevel::Info, instance_name,
-                "bed loaded from cache " + cache_path_ + " (" + std::to_string(rep_.particles) + " particles)");
-      return;
-    }
-    if (cache && why != "no cache file")
-      world.log(World::LogLevel::Warning, instance_name,
-                "cache file " + cache_path_ + " not used (" + why + "): preparing the bed again");
-    try {
-      rep_ = dem::prepare_bed(
-          *engine_, s, [&](const std::string& line) { world.log(World::LogLevel::Info, instance_name, line); },
-          [&] { return world.stop_requested(); });
-    } catch (const dem::BedPreparationStopped& e) {
-      throw RunInterrupted(std::string(e.what()) + "; nothing was cached, the next run prepares it again");
-    }
-    if (cache) {
-      try {
-        make_directories(dir);
-      } catch (const InputError&) {
-        // an unwritable cache folder costs the next run a pour, not this run
+    // The bed is handed to the engine after the hooks: another engine's
+    // set_particles may be collective over the run's processes.
+    {
+      if (hooks_.before_prepare) hooks_.before_prepare();
+      struct AfterPrepare {  // also when the preparation throws: no process waits forever
+        const std::function<void()>& f;
+        ~AfterPrepare() { if (f) f(); }
+      } after{hooks_.after_prepare};
+      if (cache && dem::load_bed(cache_path_, key, parts, rep_, &why)) {
+        world.log(World::LogLevel::Info, instance_name,
+                  "bed loaded from cache " + cache_path_ + " (" + std::to_string(rep_.particles) + " particles)");
+      } else {
+        if (cache && why != "no cache file")
+          world.log(World::LogLevel::Warning, instance_name,
+                    "cache file " + cache_path_ + " not used (" + why + "): preparing the bed again");
+        try {
+          rep_ = dem::prepare_bed(
+              *pour, s, [&](const std::string& line) { world.log(World::LogLevel::Info, instance_name, line); },
+              [&] { return world.stop_requested(); });
+        } catch (const dem::BedPreparationStopped& e) {
+          throw RunInterrupted(std::string(e.what()) + "; nothing was cached, the next run prepares it again");
+        }
+        if (cache) {
+          try {
+            make_directories(dir);
+          } catch (const InputError&) {
+            // an unwritable cache folder costs the next run a pour, not this run
+          }
+          if (!dem::save_bed(cache_path_, key, pour->particles(), rep_))
+            world.log(World::LogLevel::Warning, instance_name, "could not write the bed cache " + cache_path_);
+        }
+        if (pour == engine_.get()) return;  // poured in place
+        parts = pour->particles();
       }
-      if (!dem::save_bed(cache_path_, key, engine_->particles(), rep_))
-        world.log(World::LogLevel::Warning, instance_name, "could not write the bed cache " + cache_path_);
     }
+    engine_->set_particles(parts);
   }
 
   void report_bed(Summary& sum) const {
@@ -737,6 +759,8 @@ class Dem : public ContactPlugin {
   }
 
   ParamSet p_;
+  DemEngineHooks hooks_;
+  dem::EngineConfig engine_config_;
   std::unique_ptr<PluginBase> law_holder_;
   LawPlugin* law_ = nullptr;
   std::unique_ptr<EngineBase> engine_;
@@ -767,83 +791,84 @@ class Dem : public ContactPlugin {
   std::string dump_path_;
 };
 
-}  // namespace scincus::contact
+std::unique_ptr<PluginBase> make_dem_contact(const ParamSet& p, DemEngineHooks hooks) {
+  return std::make_unique<Dem>(p, std::move(hooks));
+}
 
-SCINCUS_PLUGIN_LIBRARY(dem) {
-  using namespace scincus;
+std::vector<ParamDecl> dem_param_decls() {
   std::vector<ParamDecl> particle = {
       vec3_param("position_m", Vec3::Zero(), "m", "centre"),
       vec3_param("velocity_m_s", Vec3::Zero(), "m/s", "initial velocity"),
       vec3_param("angular_velocity_rad_s", Vec3::Zero(), "rad/s", "initial angular velocity"),
       real_param("diameter_m", 0.00587, "m", "diameter").above(0),
   };
-  PluginInfo info{
-      kind::kContact, "dem", "1.0", "granular bed of spheres (DEM), coupled to every body of the world",
-      {
-          plugin_param("law", "dem_law", "hertz_coulomb", "pair law (a plugin of kind dem_law)"),
-          choice_param("units", "pd", {"pd", "m"}, "unit of `container` and `fill_depth`: mean particle diameters or m"),
-          vec3_param("container", Vec3(188, 62, 0), "pd|m",
-                     "container length (x), width (y), height (z; 0: open top) from origin_m"),
-          real_param("fill_depth", 24, "pd|m", "poured bed: surface height above the floor after levelling").at_least(0),
-          vec3_param("origin_m", Vec3::Zero(), "m", "corner of the container: x and y minimum, floor height"),
-          choice_param("walls", "box", {"box", "floor", "none"},
-                       "container walls: floor and four sides (+ lid if height > 0), floor only, none"),
-          choice_param("wall_friction", "particle", {"particle", "body"},
-                       "friction of the container walls: the law's mu_pp or mu_bp"),
-          real_list_param("diameters_m", {0.00581, 0.00593}, "m", "particle diameters of the size mix"),
-          real_list_param("fractions", {0.5, 0.5}, "1", "number fraction of each diameter"),
-          real_param("density_kg_m3", 1060, "kg m^-3", "particle density").above(0),
-          record_list_param("particles", particle,
-                            "explicit particles (validation cases); when given, no bed is poured"),
-          int_param("seed", 1, "seed of the pour (lattice jitter, size shuffle, velocities)"),
-          real_param("prep_dt_s", 1e-5, "s", "time step of the bed preparation").above(0),
-          real_param("settle_ke_ratio", 1e-4, "1",
-                     "settled when the mean kinetic energy per particle < ratio * m g d").above(0),
-          real_param("settle_min_s", 0.3, "s", "shortest settling time").at_least(0),
-          real_param("settle_max_s", 3.0, "s", "longest settling time").above(0),
-          real_param("relax_s", 0.02, "s", "relaxation after levelling").at_least(0),
-          bool_param("cache", true, "reuse a prepared bed from the bed cache (keyed by everything that determines it)"),
-          string_param("cache_dir", "", "bed cache folder (empty: $SCINCUS_CACHE_DIR/beds or ~/.cache/scincus/beds)").path(PathUse::Write),
-          real_param("skin_m", 4e-4, "m", "Verlet list skin").above(0),
-          int_param("substeps", 1, "DEM steps per world step (bodies move kinematically within)").range(1, 100000),
-          real_param("expected_speed_m_s", 0.5, "m/s",
-                     "largest relative speed expected at a contact (time-step check)").above(0),
-          real_param("steps_per_contact", 50, "1", "time-step check: steps per shortest contact duration").above(1),
-          real_param("max_particle_speed_m_s", 20, "m/s", "a faster particle stops the run (impossible energy)").above(0),
-          int_param("particles_per_thread", 4000,
-                    "fewest particles per OpenMP thread: smaller beds run on fewer threads than asked (a parallel "
-                    "region costs more than the work below a few thousand particles)")
-              .range(1, 1e9),
-          real_param("sleep_speed_m_s", 0, "m/s",
-                     "sleeping particles (an approximation; 0: off): slower than this for sleep_checks rebuilds in "
-                     "a row and far from every body, a particle is held at rest and costs no force or integration "
-                     "until a body or a faster neighbour wakes it (README: Sleeping particles)")
-              .at_least(0),
-          real_param("sleep_distance_pd", 6, "1",
-                     "sleeping: no particle sleeps within this many mean diameters of a body's bounding sphere")
-              .at_least(0),
-          int_param("sleep_checks", 4, "sleeping: consecutive slow neighbour rebuilds before a particle sleeps")
-              .range(1, 255),
-          bool_param("remove_overlapping", true, "remove particles that overlap a body at the start"),
-          choice_param("insertion", "auto", {"auto", "grow", "remove"},
-                       "how bodies enter the bed at the start: grow = remove the particles whose centre is inside a "
-                       "body, then grow the bodies to their size over grow_s (no void around them); remove = remove "
-                       "every particle overlapping a body (leaves a void shell up to one diameter thick); auto = grow "
-                       "when the scene has a gait (a robot relaxing before it swims), else remove"),
-          real_param("grow_s", 0.025, "s", "insertion: grow: time over which the bodies grow to their size (before "
-                                           "the gait starts)").above(0),
-          real_param("snapshot_interval_s", 0, "s",
-                     "a snapshot of particles and bodies every interval (0: never): vtk/<name>.pvd (ParaView) and/or "
-                     "dump/<name>.lammpstrj (OVITO), see snapshot_format")
-              .at_least(0),
-          bool_param("snapshot_final", false, "a snapshot of the end state too"),
-          choice_param("snapshot_format", "vtk", {"vtk", "lammps_dump", "both"},
-                       "snapshots as VTK (binary .vtp per frame, particles and bodies, with a .pvd collection each) "
-                       "and/or a LAMMPS text dump (one file, a frame appended per snapshot)"),
-      },
-      [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<contact::Dem>(p); }};
+  return {
+      plugin_param("law", "dem_law", "hertz_coulomb", "pair law (a plugin of kind dem_law)"),
+      choice_param("units", "pd", {"pd", "m"}, "unit of `container` and `fill_depth`: mean particle diameters or m"),
+      vec3_param("container", Vec3(188, 62, 0), "pd|m",
+                 "container length (x), width (y), height (z; 0: open top) from origin_m"),
+      real_param("fill_depth", 24, "pd|m", "poured bed: surface height above the floor after levelling").at_least(0),
+      vec3_param("origin_m", Vec3::Zero(), "m", "corner of the container: x and y minimum, floor height"),
+      choice_param("walls", "box", {"box", "floor", "none"},
+                   "container walls: floor and four sides (+ lid if height > 0), floor only, none"),
+      choice_param("wall_friction", "particle", {"particle", "body"},
+                   "friction of the container walls: the law's mu_pp or mu_bp"),
+      real_list_param("diameters_m", {0.00581, 0.00593}, "m", "particle diameters of the size mix"),
+      real_list_param("fractions", {0.5, 0.5}, "1", "number fraction of each diameter"),
+      real_param("density_kg_m3", 1060, "kg m^-3", "particle density").above(0),
+      record_list_param("particles", particle,
+                        "explicit particles (validation cases); when given, no bed is poured"),
+      int_param("seed", 1, "seed of the pour (lattice jitter, size shuffle, velocities)"),
+      real_param("prep_dt_s", 1e-5, "s", "time step of the bed preparation").above(0),
+      real_param("settle_ke_ratio", 1e-4, "1",
+                 "settled when the mean kinetic energy per particle < ratio * m g d").above(0),
+      real_param("settle_min_s", 0.3, "s", "shortest settling time").at_least(0),
+      real_param("settle_max_s", 3.0, "s", "longest settling time").above(0),
+      real_param("relax_s", 0.02, "s", "relaxation after levelling").at_least(0),
+      bool_param("cache", true, "reuse a prepared bed from the bed cache (keyed by everything that determines it)"),
+      string_param("cache_dir", "", "bed cache folder (empty: $SCINCUS_CACHE_DIR/beds or ~/.cache/scincus/beds)").path(PathUse::Write),
+      real_param("skin_m", 4e-4, "m", "Verlet list skin").above(0),
+      int_param("substeps", 1, "DEM steps per world step (bodies move kinematically within)").range(1, 100000),
+      real_param("expected_speed_m_s", 0.5, "m/s",
+                 "largest relative speed expected at a contact (time-step check)").above(0),
+      real_param("steps_per_contact", 50, "1", "time-step check: steps per shortest contact duration").above(1),
+      real_param("max_particle_speed_m_s", 20, "m/s", "a faster particle stops the run (impossible energy)").above(0),
+      int_param("particles_per_thread", 4000,
+                "fewest particles per OpenMP thread: smaller beds run on fewer threads than asked (a parallel "
+                "region costs more than the work below a few thousand particles)")
+          .range(1, 1e9),
+      real_param("sleep_speed_m_s", 0, "m/s",
+                 "sleeping particles (an approximation; 0: off): slower than this for sleep_checks rebuilds in "
+                 "a row and far from every body, a particle is held at rest and costs no force or integration "
+                 "until a body or a faster neighbour wakes it (README: Sleeping particles)")
+          .at_least(0),
+      real_param("sleep_distance_pd", 6, "1",
+                 "sleeping: no particle sleeps within this many mean diameters of a body's bounding sphere")
+          .at_least(0),
+      int_param("sleep_checks", 4, "sleeping: consecutive slow neighbour rebuilds before a particle sleeps")
+          .range(1, 255),
+      bool_param("remove_overlapping", true, "remove particles that overlap a body at the start"),
+      choice_param("insertion", "auto", {"auto", "grow", "remove"},
+                   "how bodies enter the bed at the start: grow = remove the particles whose centre is inside a "
+                   "body, then grow the bodies to their size over grow_s (no void around them); remove = remove "
+                   "every particle overlapping a body (leaves a void shell up to one diameter thick); auto = grow "
+                   "when the scene has a gait (a robot relaxing before it swims), else remove"),
+      real_param("grow_s", 0.025, "s", "insertion: grow: time over which the bodies grow to their size (before "
+                                       "the gait starts)").above(0),
+      real_param("snapshot_interval_s", 0, "s",
+                 "a snapshot of particles and bodies every interval (0: never): vtk/<name>.pvd (ParaView) and/or "
+                 "dump/<name>.lammpstrj (OVITO), see snapshot_format")
+          .at_least(0),
+      bool_param("snapshot_final", false, "a snapshot of the end state too"),
+      choice_param("snapshot_format", "vtk", {"vtk", "lammps_dump", "both"},
+                   "snapshots as VTK (binary .vtp per frame, particles and bodies, with a .pvd collection each) "
+                   "and/or a LAMMPS text dump (one file, a frame appended per snapshot)"),
+  };
+}
+
+std::vector<OutputDecl> dem_output_decls() {
   // "particles" and "warnings" (the clearance warnings go there) are the kernel's.
-  info.outputs = {
+  return {
       summary_key("bed", "", "where the particles came from: explicit, poured or cache"),
       summary_key("packing_fraction", "1",
                   "poured bed: packing fraction of the bulk (2 PD in from walls and floor, below the surface)"),
@@ -879,5 +904,6 @@ SCINCUS_PLUGIN_LIBRARY(dem) {
       output_file("vtk/<instance>_bodies_<j>.vtp", "snapshot_format vtk or both, with bodies: body surfaces, frame j"),
       output_file("dump/<instance>.lammpstrj", "snapshot_format lammps_dump or both: LAMMPS text dump, every frame"),
   };
-  registry.add(std::move(info));
 }
+
+}  // namespace scincus::contact

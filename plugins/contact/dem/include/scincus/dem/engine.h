@@ -219,6 +219,55 @@ inline bool scalar_contact_history(const typename Law::Params& p, double delta, 
   return true;
 }
 
+namespace detail {
+/// A body moving kinematically for t seconds with its velocities.
+inline void advance_body(BodyState& b, double t) {
+  for (int k = 0; k < 3; ++k) b.pos[k] += b.v[k] * t;
+  double q[4];
+  quat_advance(b.q, b.w, t, q);
+  for (int k = 0; k < 4; ++k) b.q[k] = q[k];
+}
+
+/// A particle against a body: where they touch, in world coordinates.
+struct BodyContactPoint {
+  double pl[3];     // particle centre in the body frame
+  double delta;     // overlap (m), > 0
+  double n[3];      // unit normal, from the body toward the particle
+  double lever[3];  // contact point minus particle centre: -(r - delta/2) n
+  double rb[3];     // contact point minus the body's centre of mass
+  double vrel[3];   // particle's contact point velocity relative to the body's
+};
+
+/// The contact of a particle (centre x, velocity v, angular velocity w,
+/// radius r) with body b (rotation matrix m, body to world) at the body's
+/// current pose; false when they do not overlap. The same geometry for every
+/// engine that couples a bed to the World's bodies (the dem and lammps_bed
+/// contact plugins).
+inline bool body_contact_point(const BodyState& b, const double m[9], const double x[3], const double v[3],
+                               const double w[3], double r, BodyContactPoint& c) {
+  const double rel[3] = {x[0] - b.pos[0], x[1] - b.pos[1], x[2] - b.pos[2]};
+  // body frame: m^T rel
+  c.pl[0] = m[0] * rel[0] + m[3] * rel[1] + m[6] * rel[2];
+  c.pl[1] = m[1] * rel[0] + m[4] * rel[1] + m[7] * rel[2];
+  c.pl[2] = m[2] * rel[0] + m[5] * rel[1] + m[8] * rel[2];
+  double nl[3];
+  const double dist = shape_distance(b, c.pl, nl) + b.inset;
+  c.delta = r - dist;
+  if (!(c.delta > 0)) return false;
+  c.n[0] = m[0] * nl[0] + m[1] * nl[1] + m[2] * nl[2];
+  c.n[1] = m[3] * nl[0] + m[4] * nl[1] + m[5] * nl[2];
+  c.n[2] = m[6] * nl[0] + m[7] * nl[1] + m[8] * nl[2];
+  const double a = r - 0.5 * c.delta;
+  for (int k = 0; k < 3; ++k) c.lever[k] = -a * c.n[k];
+  double vp[3], vb[3];
+  cross(w, c.lever, vp);
+  for (int k = 0; k < 3; ++k) c.rb[k] = x[k] + c.lever[k] - b.pos[k];
+  cross(b.w, c.rb, vb);
+  for (int k = 0; k < 3; ++k) c.vrel[k] = v[k] + vp[k] - b.v[k] - vb[k];
+  return true;
+}
+}  // namespace detail
+
 /// One scalar contact (walls, bodies): the law's force on the particle.
 /// n: unit normal pointing toward the particle; lever: contact point minus
 /// particle centre; vrel: velocity of the particle's contact point relative
@@ -535,24 +584,14 @@ class Engine final : public EngineBase {
         const double rel[3] = {x_[i] - b.pos[0], y_[i] - b.pos[1], z_[i] - b.pos[2]};
         if (std::fabs(rel[0]) > h[0] + r_[i] || std::fabs(rel[1]) > h[1] + r_[i] || std::fabs(rel[2]) > h[2] + r_[i])
           continue;
-        const double pl[3] = {m[0] * rel[0] + m[3] * rel[1] + m[6] * rel[2],
-                              m[1] * rel[0] + m[4] * rel[1] + m[7] * rel[2],
-                              m[2] * rel[0] + m[5] * rel[1] + m[8] * rel[2]};
-        double nl[3];
-        const double delta = r_[i] - (detail::shape_distance(b, pl, nl) + b.inset);
-        if (!(delta > 0)) continue;
-        const double nrm[3] = {m[0] * nl[0] + m[1] * nl[1] + m[2] * nl[2], m[3] * nl[0] + m[4] * nl[1] + m[5] * nl[2],
-                               m[6] * nl[0] + m[7] * nl[1] + m[8] * nl[2]};
-        const double a = r_[i] - 0.5 * delta;
-        const double lever[3] = {-a * nrm[0], -a * nrm[1], -a * nrm[2]};
-        const double cp[3] = {x_[i] + lever[0], y_[i] + lever[1], z_[i] + lever[2]};
-        const double wp[3] = {wx_[i], wy_[i], wz_[i]};
-        double vp[3], vb[3];
-        detail::cross(wp, lever, vp);
-        const double rb[3] = {cp[0] - b.pos[0], cp[1] - b.pos[1], cp[2] - b.pos[2]};
-        detail::cross(b.w, rb, vb);
-        const double vrel[3] = {vx_[i] + vp[0] - b.v[0] - vb[0], vy_[i] + vp[1] - b.v[1] - vb[1],
-                                vz_[i] + vp[2] - b.v[2] - vb[2]};
+        const double xp[3] = {x_[i], y_[i], z_[i]}, vp[3] = {vx_[i], vy_[i], vz_[i]},
+                     wp[3] = {wx_[i], wy_[i], wz_[i]};
+        detail::BodyContactPoint cpt;
+        if (!detail::body_contact_point(b, m, xp, vp, wp, r_[i], cpt)) continue;
+        const double delta = cpt.delta;
+        const double* nrm = cpt.n;
+        const double* lever = cpt.lever;
+        const double* vrel = cpt.vrel;
         const double mp = rho43pi * r_[i] * r_[i] * r_[i];
         double F[3] = {0, 0, 0}, T[3];
         bool done = false;
@@ -757,12 +796,7 @@ class Engine final : public EngineBase {
     double v[3], w[3];
   };
 
-  static void advance_body(BodyState& b, double t) {
-    for (int k = 0; k < 3; ++k) b.pos[k] += b.v[k] * t;
-    double q[4];
-    detail::quat_advance(b.q, b.w, t, q);
-    for (int k = 0; k < 4; ++k) b.q[k] = q[k];
-  }
+  static void advance_body(BodyState& b, double t) { detail::advance_body(b, t); }
 
   // ---- neighbour list -------------------------------------------------
   void rebuild() {
@@ -1313,34 +1347,22 @@ class Engine final : public EngineBase {
           c[a2] = chi[a2];
           const int ce = cell_of_coords(c);
           for (int i = cell_start_[cb]; i < cell_start_[ce + 1]; ++i) {
-            const double rel[3] = {x_[i] - b.pos[0], y_[i] - b.pos[1], z_[i] - b.pos[2]};
-            // body frame: m^T rel
-            const double pl[3] = {m[0] * rel[0] + m[3] * rel[1] + m[6] * rel[2],
-                                  m[1] * rel[0] + m[4] * rel[1] + m[7] * rel[2],
-                                  m[2] * rel[0] + m[5] * rel[1] + m[8] * rel[2]};
-            double nl[3];
-            const double dist = detail::shape_distance(b, pl, nl) + b.inset;
-            const double delta = r_[i] - dist;
-            if (!(delta > 0)) continue;
+            const double xp[3] = {x_[i], y_[i], z_[i]}, vp[3] = {vx_[i], vy_[i], vz_[i]},
+                         wp[3] = {wx_[i], wy_[i], wz_[i]};
+            detail::BodyContactPoint cpt;
+            if (!detail::body_contact_point(b, m, xp, vp, wp, r_[i], cpt)) continue;
             if (asleep_[i]) {
               // Its pairs with other sleepers are not in the list: rebuilt at the next step.
               asleep_[i] = 0;
               slow_checks_[i] = 0;
               need_rebuild_ = true;
             }
-            const double n[3] = {m[0] * nl[0] + m[1] * nl[1] + m[2] * nl[2],
-                                 m[3] * nl[0] + m[4] * nl[1] + m[5] * nl[2],
-                                 m[6] * nl[0] + m[7] * nl[1] + m[8] * nl[2]};
-            const double a = r_[i] - 0.5 * delta;
-            const double lever[3] = {-a * n[0], -a * n[1], -a * n[2]};
-            const double cp[3] = {x_[i] + lever[0], y_[i] + lever[1], z_[i] + lever[2]};
-            const double wp[3] = {wx_[i], wy_[i], wz_[i]};
-            double vp[3], vb[3];
-            detail::cross(wp, lever, vp);
-            const double rb[3] = {cp[0] - b.pos[0], cp[1] - b.pos[1], cp[2] - b.pos[2]};
-            detail::cross(b.w, rb, vb);
-            const double vrel[3] = {vx_[i] + vp[0] - b.v[0] - vb[0], vy_[i] + vp[1] - b.v[1] - vb[1],
-                                    vz_[i] + vp[2] - b.v[2] - vb[2]};
+            const double delta = cpt.delta;
+            const double* n = cpt.n;
+            const double* lever = cpt.lever;
+            const double* rb = cpt.rb;
+            const double* vrel = cpt.vrel;
+            const double* pl = cpt.pl;
             const double mp = sphere_mass(cfg_.density, r_[i]);
             double F[3], T[3];
             if constexpr (detail::HasTangentialSpring<Law>::value) {

@@ -1,0 +1,150 @@
+// contact/lammps_bed: the same scene on the dem engine and on LAMMPS (1 and
+// 2 MPI processes) gives the same body forces, and what LAMMPS cannot
+// express is refused. Runs the `scincus` program as a user would; skipped
+// when the plugin was not built (no liblammps-dev).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "test_util.h"
+
+using namespace scincus::test;
+
+namespace {
+
+const std::string kScene = source_path("plugins/contact/lammps_bed/tests/drag_small.yaml");
+
+bool plugin_built() { return file_exists(std::string(SCINCUS_BINARY_DIR) + "/plugins/scincus_lammps_bed.so"); }
+
+// Open MPI refuses root without these (CI runs as root).
+std::string mpirun(int processes) {
+  return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 mpirun -np " +
+         std::to_string(processes) + " ";
+}
+
+struct Drag {
+  std::vector<double> along_N, lift_N;
+  double mean_along_N = NAN;
+  std::string summary;
+};
+
+Drag run_drag(const std::string& dir, const std::string& name, const std::string& launcher, const std::string& type) {
+  const std::string out = dir + "/" + name;
+  const CommandResult r = run_command(launcher + "'" + SCINCUS_EXE + "' run '" + kScene + "' --threads 1 --set contacts.bed.type=" +
+                                      type + " --out '" + out + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  Drag d;
+  auto series = read_csv_by_name(out + "/series/drag_force.csv");
+  d.along_N = series["drag_along_N"];
+  d.lift_N = series["lift_N"];
+  d.summary = read_text(out + "/summary.json");
+  d.mean_along_N = json_number(d.summary, "drag_along_N");
+  return d;
+}
+
+class LammpsBed : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!plugin_built()) GTEST_SKIP() << "contact/lammps_bed was not built (liblammps-dev and libopenmpi-dev missing)";
+    if (dir_.empty()) dir_ = make_temp_dir("lammps_bed");
+  }
+  // The three runs, made once per process for the tests that compare them
+  // (the dem run first: it pours the bed and caches it for the others).
+  static void TearDownTestSuite() {
+    if (!dir_.empty()) run_command("rm -rf '" + dir_ + "'");
+  }
+  static void run_all() {
+    if (dem_) return;
+    dem_ = new Drag(run_drag(dir_, "dem", "", "dem"));
+    one_ = new Drag(run_drag(dir_, "lammps1", "", "lammps_bed"));
+    two_ = new Drag(run_drag(dir_, "lammps2", mpirun(2), "lammps_bed"));
+  }
+  static std::string dir_;
+  static Drag *dem_, *one_, *two_;
+};
+std::string LammpsBed::dir_;
+Drag *LammpsBed::dem_ = nullptr, *LammpsBed::one_ = nullptr, *LammpsBed::two_ = nullptr;
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::fabs(x));
+  return m;
+}
+
+TEST_F(LammpsBed, RunsOnLammpsAndSaysSo) {
+  run_all();
+  EXPECT_NE(one_->summary.find("\"dem_engine\": \"lammps"), std::string::npos) << one_->summary;
+  EXPECT_NE(two_->summary.find("2 MPI process"), std::string::npos) << two_->summary;
+  EXPECT_EQ(dem_->summary.find("\"dem_engine\""), std::string::npos);
+  EXPECT_EQ(json_number(one_->summary, "particles"), json_number(dem_->summary, "particles"));
+}
+
+// One and two processes sum the same forces in another order: equal to
+// round-off, which the bed's contacts amplify only slowly over 2,000 steps.
+TEST_F(LammpsBed, OneAndTwoProcessesAgreeToRoundOff) {
+  run_all();
+  ASSERT_EQ(one_->along_N.size(), two_->along_N.size());
+  ASSERT_GT(one_->along_N.size(), 1000u);
+  const double scale = max_abs(one_->along_N);
+  ASSERT_GT(scale, 0.5);  // the rod is loaded
+  for (std::size_t i = 0; i < one_->along_N.size(); ++i) {
+    ASSERT_NEAR(two_->along_N[i], one_->along_N[i], 1e-7 * scale) << "step " << i;
+    ASSERT_NEAR(two_->lift_N[i], one_->lift_N[i], 1e-7 * scale) << "step " << i;
+  }
+  EXPECT_NEAR(two_->mean_along_N, one_->mean_along_N, 1e-9 * std::fabs(one_->mean_along_N));
+}
+
+// LAMMPS against the dem engine: the same law, bed, body geometry and
+// integrator; LAMMPS's pair force takes the rolling part of the slip with
+// the full radii (R_i w_i + R_j w_j) where the dem engine uses the lever
+// r - delta/2, a difference of order delta/r ~ 1% in that part of the
+// friction. Measured (5,533 beads, 2,000 steps): the series within 1.7% once
+// the drag exceeds 0.05 N, the mean over the second half within 1.5e-4.
+// Bounds: 3% and 1%; a wrong mapping of k, G_n or mu, a missing wall or body
+// torque is off by more.
+TEST_F(LammpsBed, LammpsAgreesWithTheDemEngine) {
+  run_all();
+  ASSERT_EQ(one_->along_N.size(), dem_->along_N.size());
+  const double scale = max_abs(dem_->along_N);
+  int compared = 0;
+  for (std::size_t i = 0; i < dem_->along_N.size(); ++i) {
+    if (std::fabs(dem_->along_N[i]) < 0.05) continue;
+    ++compared;
+    ASSERT_NEAR(one_->along_N[i], dem_->along_N[i], 0.03 * std::fabs(dem_->along_N[i]) + 1e-3 * scale)
+        << "step " << i;
+  }
+  EXPECT_GT(compared, 1000);
+  EXPECT_NEAR(one_->mean_along_N, dem_->mean_along_N, 0.01 * std::fabs(dem_->mean_along_N));
+}
+
+// What LAMMPS cannot express is refused before any step, naming the key.
+TEST_F(LammpsBed, RefusesWhatItCannotExpress) {
+  const std::string base = "'" + std::string(SCINCUS_EXE) + "' run '" + kScene + "' --threads 1 --out '" + dir_ +
+                           "/refused' --set contacts.bed.type=lammps_bed ";
+  CommandResult r = run_command(base + "--set contacts.bed.law.tangential=history");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("contacts.bed.law"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("history"), std::string::npos) << r.output;
+  r = run_command(base + "--set contacts.bed.law.type=linear_spring");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("linear_spring"), std::string::npos) << r.output;
+  r = run_command(base + "--set contacts.bed.sleep_speed_m_s=0.005");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("sleep_speed_m_s"), std::string::npos) << r.output;
+  r = run_command(base + "--checkpoint-every 0.001");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("bed"), std::string::npos) << r.output;
+}
+
+// Under mpirun a scene whose bed runs in one process is refused: each
+// process would run the whole scene again.
+TEST_F(LammpsBed, MpirunWithoutAMultiProcessPluginIsRefused) {
+  const CommandResult r = run_command(mpirun(2) + "'" + SCINCUS_EXE + "' run '" + kScene + "' --threads 1 --out '" +
+                                      dir_ + "/mpi_dem' --set contacts.bed.type=dem");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("MPI processes were started"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("lammps_bed"), std::string::npos) << r.output;
+}
+
+}  // namespace
