@@ -19,10 +19,11 @@ done
 # slurmctld slurmd slurm-client munge: the single-node Slurm of lua/sweep/tests/
 # (sweeps on a cluster, README.md). nlohmann-json3-dev, libcli11-dev: JSON and the command line.
 # python3-vtk9: VTK's own readers check the
-# VTK files the tests write (interop/tests/read_vtk.py).
+# VTK files the tests write (interop/tests/read_vtk.py). liblammps-dev, libopenmpi-dev,
+# openmpi-bin: the lammps_bed contact plugin (a bed stepped by LAMMPS over MPI processes).
 packages=(cmake g++ make pkg-config libbullet-dev libeigen3-dev libyaml-cpp-dev liblua5.4-dev lua5.4
   nlohmann-json3-dev libcli11-dev libimgui-dev libosmesa6-dev libstb-dev libpng-dev libgtest-dev ffmpeg gnuplot-nox
-  python3 python3-vtk9 slurmctld slurmd slurm-client munge)
+  python3 python3-vtk9 slurmctld slurmd slurm-client munge liblammps-dev libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
