@@ -3,8 +3,8 @@
 --
 --   scincus script scripts/sweep.lua SCENE.yaml [--values KEY=A,B,...]... [--set-list FILE]
 --       [--set KEY=VALUE]... [--out DIR] [--backend local|slurm] [--jobs N] [--threads N]
---       [--cores N] [--memory SIZE] [--time LIMIT] [--partition NAME] [--sbatch-arg ARG]...
---       [--checkpoint-every S] [--prepare auto|yes|no] [--poll S] [--no-wait] [--show K1,K2,...] [--quiet]
+--       [--cores N] [--ntasks N] [--nodes N] [--memory SIZE] [--time LIMIT] [--partition NAME]
+--       [--sbatch-arg ARG]... [--checkpoint-every S] [--prepare auto|yes|no] [--poll S] [--no-wait] [--show K1,K2,...] [--quiet]
 --
 -- The sets: every combination of the --values lists (the first varies
 -- slowest), or one per line of --set-list FILE (KEY=VALUE pairs separated by
@@ -19,7 +19,8 @@ local X = require("experiment")
 local usage = [=[
 usage: scincus script sweep.lua SCENE.yaml [--values KEY=A,B,...]... [--set-list FILE] [--set KEY=VALUE]...
          [--out DIR] [--backend local|slurm] [--jobs N] [--threads N] [--quiet] [--show K1,K2,...]
-       Slurm: [--cores N] [--memory SIZE] [--time LIMIT] [--partition NAME] [--sbatch-arg ARG]...
+       Slurm: [--cores N] [--ntasks N] [--nodes N] [--memory SIZE] [--time LIMIT] [--partition NAME]
+         [--sbatch-arg ARG]...
          [--checkpoint-every S] [--prepare auto|yes|no] [--poll S] [--no-wait]
 ]=]
 
@@ -58,6 +59,8 @@ do
     elseif k == "--jobs" then o.jobs = count(k, value())
     elseif k == "--threads" then o.threads = count(k, value())
     elseif k == "--cores" then o.cores = count(k, value())
+    elseif k == "--ntasks" then o.ntasks = count(k, value())
+    elseif k == "--nodes" then o.nodes = count(k, value())
     elseif k == "--memory" then o.memory = value()
     elseif k == "--time" then o.time = value()
     elseif k == "--partition" then o.partition = value()
@@ -136,6 +139,7 @@ local options = {backend = o.backend, out = out, jobs = o.jobs, threads = o.thre
                  check = false, series = false}
 if o.backend ~= "local" then
   options.cores, options.memory, options.time, options.partition = o.cores, o.memory, o.time, o.partition
+  options.ntasks, options.nodes = o.ntasks, o.nodes
   options.checkpoint_every, options.prepare, options.poll_s, options.wait =
       o.checkpoint_every, o.prepare, o.poll_s, o.wait
   if #o.sbatch_args > 0 then options.sbatch_args = o.sbatch_args end

@@ -123,7 +123,7 @@ int l_sweep(lua_State* L) {
   luaL_checktype(L, 2, LUA_TTABLE);
   check_options(L, 3, {"jobs", "out", "threads", "check", "series", "quiet", "in_process", "backend", "cores",
                        "memory", "time", "partition", "sbatch_args", "wait", "poll_s", "checkpoint_every",
-                       "prepare", "job_name"},
+                       "prepare", "job_name", "ntasks", "nodes", "mpi"},
                 "sweep");
   const std::string backend = opt_string(L, 3, "backend", "local");
   if (backend != "local" && backend != "slurm")

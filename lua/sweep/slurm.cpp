@@ -47,7 +47,8 @@ namespace scincus {
 namespace lua {
 
 const std::vector<std::string> kSlurmOnlyOptions = {"cores", "memory", "time", "partition", "sbatch_args",
-                                                    "wait", "poll_s", "checkpoint_every", "prepare", "job_name"};
+                                                    "wait", "poll_s", "checkpoint_every", "prepare", "job_name",
+                                                    "ntasks", "nodes", "mpi"};
 
 namespace {
 
@@ -55,6 +56,9 @@ namespace {
 
 struct SlurmOptions {
   int cores = 1;               // --cpus-per-task
+  int ntasks = 1;              // --ntasks: MPI processes of one run (srun), for a bed spread over them (lammps_bed)
+  int nodes = 0;               // --nodes (0: Slurm's choice)
+  std::string mpi = "pmix";    // srun --mpi
   int threads = 1;             // scincus run --threads
   std::string memory;          // --mem (empty: the cluster's default)
   std::string time;            // --time (empty: the partition's default)
@@ -113,6 +117,19 @@ SlurmOptions parse_options(lua_State* L, const SweepPlan& plan, const std::strin
   o.cores = static_cast<int>(cores);
   if (plan.threads < 0) raise(L, 2, "sweep: option 'threads': a count of at least 1 expected");
   o.threads = plan.threads > 0 ? plan.threads : o.cores;
+
+  const long long ntasks = opt_int(L, t, "ntasks", 1);
+  if (ntasks < 1 || ntasks > 65536)
+    bad_option(L, "ntasks", "a count of MPI processes per run from 1 to 65536 expected, got " + std::to_string(ntasks));
+  o.ntasks = static_cast<int>(ntasks);
+  const long long nodes = opt_int(L, t, "nodes", 0);
+  if (nodes < 0 || nodes > ntasks)
+    bad_option(L, "nodes", "a node count from 1 to ntasks (" + std::to_string(ntasks) + ") expected, got " +
+                               std::to_string(nodes));
+  o.nodes = static_cast<int>(nodes);
+  o.mpi = opt_string(L, t, "mpi", "pmix");
+  if (!std::regex_match(o.mpi, std::regex("[a-z0-9_]+")))
+    bad_option(L, "mpi", "'" + o.mpi + "' is not an srun MPI plugin name (srun --mpi=list: pmix, pmi2, ...)");
 
   o.memory = opt_text(L, t, "memory");
   if (!o.memory.empty()) {
@@ -321,6 +338,8 @@ struct Layout {
 
 std::string resource_lines(const SlurmOptions& o) {
   std::string s = "#SBATCH --cpus-per-task=" + std::to_string(o.cores) + "\n";
+  if (o.ntasks > 1) s += "#SBATCH --ntasks=" + std::to_string(o.ntasks) + "\n";
+  if (o.nodes > 0) s += "#SBATCH --nodes=" + std::to_string(o.nodes) + "\n";
   if (!o.memory.empty()) s += "#SBATCH --mem=" + o.memory + "\n";
   if (!o.time.empty()) s += "#SBATCH --time=" + o.time + "\n";
   if (!o.partition.empty()) s += "#SBATCH --partition=" + o.partition + "\n";
@@ -339,6 +358,9 @@ std::string sweep_script(const Layout& lay, const SlurmOptions& o, const std::ve
     checkpoint_opt = buf;
   }
   const std::string threads = " --threads " + std::to_string(o.threads);
+  // A run over several MPI processes is one srun job step of the task.
+  const std::string launch =
+      o.ntasks > 1 ? "srun --mpi=" + o.mpi + " --ntasks=" + std::to_string(o.ntasks) + " " : std::string();
   std::string s;
   s += "#!/bin/bash\n";
   s += "# Scincus sweep of scene '" + lay.scene_name + "': " + std::to_string(runs) +
@@ -363,7 +385,7 @@ std::string sweep_script(const Layout& lay, const SlurmOptions& o, const std::ve
   s += "code=\n";
   s += "if [ -f \"$run/checkpoint.bin\" ]; then\n";
   s += "  echo \"resuming from $run/checkpoint.bin\" | tee -a \"$run/stderr.log\"\n";
-  s += "  \"$scincus\" run --resume \"$run\" --quiet" + threads + checkpoint_opt +
+  s += "  " + launch + "\"$scincus\" run --resume \"$run\" --quiet" + threads + checkpoint_opt +
        " >>\"$run/stdout.log\" 2>>\"$run/stderr.log\"\n";
   s += "  code=$?\n";
   s += "  # An unreadable checkpoint (exit 2): the run starts again.\n";
@@ -372,7 +394,7 @@ std::string sweep_script(const Layout& lay, const SlurmOptions& o, const std::ve
   s += "if [ -z \"$code\" ]; then\n";
   s += "  rm -f \"$run/checkpoint.bin\"\n";
   s += "  mapfile -t args < \"$run/run.args\"\n";
-  s += "  \"$scincus\" run \"${args[@]}\" --out \"$run\" --quiet" + threads + checkpoint_opt +
+  s += "  " + launch + "\"$scincus\" run \"${args[@]}\" --out \"$run\" --quiet" + threads + checkpoint_opt +
        " >\"$run/stdout.log\" 2>\"$run/stderr.log\"\n";
   s += "  code=$?\n";
   s += "fi\n";

@@ -356,5 +356,43 @@ print("CACHE", a[1].summary.bed_from_cache, a[2].summary.bed_from_cache, a[2].su
   std::printf("DEM bed prepared once, two runs from the cache: %.1f s\n", bed_s);
 }
 
+// ntasks = 2: one run over two MPI processes (`srun --mpi=pmix --ntasks=2`),
+// its bed stepped by LAMMPS on both (contact/lammps_bed); the same drag as
+// the same scene run here in one process (lammps_bed_test: 1 and 2
+// processes agree to round-off).
+TEST_F(SlurmSweep, OneRunSpansTwoTasks) {
+  if (!file_exists(std::string(SCINCUS_BINARY_DIR) + "/plugins/scincus_lammps_bed.so"))
+    GTEST_SKIP() << "contact/lammps_bed was not built (liblammps-dev and libopenmpi-dev missing)";
+  const std::string scene = source_path("plugins/contact/lammps_bed/tests/drag_small.yaml");
+  const std::string env = "SCINCUS_CACHE_DIR=" + shell_quote(dir_ + "/cache") +
+                          " OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1";
+  CommandResult r = run_script(dir_, "tasks.lua", std::string(kCompareLua) + R"LUA(
+local s = scincus.load(scincus.args[1])
+s:set("contacts.bed.type", "lammps_bed")
+s:set("travel_m", 0.0005)
+local sets = {{speed_m_s = 0.1}}
+local a = scincus.sweep(s, sets, {backend = "slurm", out = "slurm", cores = 1, ntasks = 2, time = "10",
+                                  poll_s = 0.3, threads = 1})
+local b = scincus.sweep(s, sets, {out = "local", jobs = 1, threads = 1, quiet = true})
+print("ENGINES", a[1].summary.dem_engine, "|", b[1].summary.dem_engine)
+print("STATUS", a[1].status, b[1].status)
+print("DRAG", string.format("%.17g %.17g", a[1].summary.drag_along_N, b[1].summary.drag_along_N))
+)LUA",
+                               "", scene, env);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("STATUS\tok\tok"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2 MPI process(es)\t|\tlammps"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 MPI process(es)"), std::string::npos) << r.output;
+  const std::string script = read_text(dir_ + "/slurm/slurm/sweep.sbatch");
+  EXPECT_NE(script.find("#SBATCH --ntasks=2"), std::string::npos) << script;
+  EXPECT_NE(script.find("srun --mpi=pmix --ntasks=2 \"$scincus\" run"), std::string::npos) << script;
+  const auto line = r.output.find("DRAG\t");
+  ASSERT_NE(line, std::string::npos) << r.output;
+  double two = 0, one = 0;
+  ASSERT_EQ(std::sscanf(r.output.c_str() + line + 5, "%lf %lf", &two, &one), 2) << r.output;
+  EXPECT_GT(std::fabs(one), 0.1);
+  EXPECT_NEAR(two, one, 1e-9 * std::fabs(one));
+}
+
 }  // namespace
 }  // namespace scincus::test
