@@ -120,6 +120,7 @@ class Dem : public ContactPlugin {
     cfg.threads = world.threads();
     cfg.max_speed = p_.real("max_particle_speed_m_s");
     cfg.wall_friction_body = p_.choice("wall_friction") == "body";
+    cfg.slip_at_full_radius = p_.choice("slip_velocity") == "full_radius";
     substeps_ = static_cast<int>(p_.integer("substeps"));
     cfg.dt = world.dt_s() / substeps_;
     const Vec3 g = world.gravity_m_s2();
@@ -813,6 +814,10 @@ std::vector<ParamDecl> dem_param_decls() {
                    "container walls: floor and four sides (+ lid if height > 0), floor only, none"),
       choice_param("wall_friction", "particle", {"particle", "body"},
                    "friction of the container walls: the law's mu_pp or mu_bp"),
+      choice_param("slip_velocity", "contact_point", {"contact_point", "full_radius"},
+                   "the rolling part of a particle-particle or particle-wall slip: the contact point's velocity "
+                   "(levers r - delta/2, as the torque) or the full radii (r_i w_i + r_j w_j: LAMMPS's pair "
+                   "granular and fix wall/gran)"),
       real_list_param("diameters_m", {0.00581, 0.00593}, "m", "particle diameters of the size mix"),
       real_list_param("fractions", {0.5, 0.5}, "1", "number fraction of each diameter"),
       real_param("density_kg_m3", 1060, "kg m^-3", "particle density").above(0),

@@ -34,7 +34,16 @@ std::unique_ptr<PluginBase> make_lammps_bed(const ParamSet& p) {
   hooks.engine_name = "lammps " + std::to_string(LammpsEngine::library_version()) + ", " +
                       std::to_string(LammpsEngine::mpi_size()) + " MPI process(es)";
   hooks.checkpoints = false;
-  hooks.make_engine = [q, law](World& world, const dem::EngineConfig& config, const ParamSet&) {
+  const std::string slip_key = p.path + ".slip_velocity";
+  hooks.make_engine = [q, law, slip_key](World& world, const dem::EngineConfig& config, const ParamSet&) {
+    // LAMMPS takes the rolling part of the slip from the full radii: the
+    // dem plugin's law with slip_velocity: full_radius, not its default.
+    if (!config.slip_at_full_radius) {
+      const std::string w = slip_key + ": LAMMPS computes the slip with the full radii (slip_velocity: full_radius); "
+                                       "this run's bed differs from the dem plugin's default contact_point law by that";
+      world.log(World::LogLevel::Warning, "lammps_bed", w);
+      world.summary().add_warning(w);
+    }
     LammpsBedConfig c;
     c.engine = config;
     c.law = q;

@@ -326,6 +326,9 @@ void LammpsEngine::run(int steps) {
 }
 
 void LammpsEngine::couple_step(long long step, int nlocal) {
+  // A run's set-up (the first run, and any after a change) evaluates the
+  // forces and calls fix external once before its first step: no step then.
+  if (step <= run_start_step_) return;
   auto** x = static_cast<double**>(lammps_extract_atom(lmp_, "x"));
   auto** v = static_cast<double**>(lammps_extract_atom(lmp_, "v"));
   auto** w = static_cast<double**>(lammps_extract_atom(lmp_, "omega"));
@@ -506,7 +509,10 @@ double LammpsEngine::contact_duration_s(double m_eff, double r_eff, double v) co
   return HertzCoulomb::contact_duration(cfg_.law, m_eff, r_eff, v);
 }
 
-std::string LammpsEngine::law_description() const { return HertzCoulomb::describe(cfg_.law); }
+// What LAMMPS computes: the slip always with the full radii.
+std::string LammpsEngine::law_description() const {
+  return HertzCoulomb::describe(cfg_.law) + " slip_velocity=full_radius";
+}
 std::string LammpsEngine::bed_law_description() const {
   return cfg_.engine.wall_friction_body ? HertzCoulomb::describe(cfg_.law) : HertzCoulomb::describe_without_bodies(cfg_.law);
 }

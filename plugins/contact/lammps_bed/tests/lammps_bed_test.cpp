@@ -31,7 +31,10 @@ struct Drag {
 
 Drag run_drag(const std::string& dir, const std::string& name, const std::string& launcher, const std::string& type) {
   const std::string out = dir + "/" + name;
-  const CommandResult r = run_command(launcher + "'" + SCINCUS_EXE + "' run '" + kScene + "' --threads 1 --set contacts.bed.type=" +
+  // slip_velocity full_radius: the slip as LAMMPS computes it, so that both
+  // engines run the same law (README: The two engines agree)
+  const CommandResult r = run_command(launcher + "'" + SCINCUS_EXE + "' run '" + kScene +
+                                      "' --threads 1 --set contacts.bed.slip_velocity=full_radius --set contacts.bed.type=" +
                                       type + " --out '" + out + "'");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   Drag d;
@@ -95,27 +98,32 @@ TEST_F(LammpsBed, OneAndTwoProcessesAgreeToRoundOff) {
   EXPECT_NEAR(two_->mean_along_N, one_->mean_along_N, 1e-9 * std::fabs(one_->mean_along_N));
 }
 
-// LAMMPS against the dem engine: the same law, bed, body geometry and
-// integrator; LAMMPS's pair force takes the rolling part of the slip with
-// the full radii (R_i w_i + R_j w_j) where the dem engine uses the lever
-// r - delta/2, a difference of order delta/r ~ 1% in that part of the
-// friction. Measured (5,533 beads, 2,000 steps): the series within 1.7% once
-// the drag exceeds 0.05 N, the mean over the second half within 1.5e-4.
-// Bounds: 3% and 1%; a wrong mapping of k, G_n or mu, a missing wall or body
-// torque is off by more.
+// LAMMPS against the dem engine: the same law (slip_velocity full_radius),
+// bed, body geometry and integrator; only the arithmetic differs (LAMMPS's
+// F_n = sqrt(R delta) (K delta - m Gam v_n) against k delta^1.5 + G_n v_n
+// delta^0.5, the sums in another order), and the bed amplifies it. Measured
+// (5,533 beads): 9e-10 relative at the rod's first contact (step 3), 2e-7
+// by step 80, 7e-4 at most over the 2,000 steps wherever the drag exceeds
+// 0.05 N. Bounds: 1e-5 over the first 80 steps, 1% over the run, 1e-3 on
+// the mean; the contact_point slip (the dem default) is already 1.7% off,
+// a wrong k, G_n or mu mapping, a missing wall, body torque or gravity step
+// much more.
 TEST_F(LammpsBed, LammpsAgreesWithTheDemEngine) {
   run_all();
   ASSERT_EQ(one_->along_N.size(), dem_->along_N.size());
   const double scale = max_abs(dem_->along_N);
   int compared = 0;
   for (std::size_t i = 0; i < dem_->along_N.size(); ++i) {
-    if (std::fabs(dem_->along_N[i]) < 0.05) continue;
+    const double f = dem_->along_N[i];
+    if (i < 80) {
+      ASSERT_NEAR(one_->along_N[i], f, 1e-5 * std::fabs(f) + 1e-12) << "step " << i;
+    }
+    if (std::fabs(f) < 0.05) continue;
     ++compared;
-    ASSERT_NEAR(one_->along_N[i], dem_->along_N[i], 0.03 * std::fabs(dem_->along_N[i]) + 1e-3 * scale)
-        << "step " << i;
+    ASSERT_NEAR(one_->along_N[i], f, 0.01 * std::fabs(f) + 1e-4 * scale) << "step " << i;
   }
   EXPECT_GT(compared, 1000);
-  EXPECT_NEAR(one_->mean_along_N, dem_->mean_along_N, 0.01 * std::fabs(dem_->mean_along_N));
+  EXPECT_NEAR(one_->mean_along_N, dem_->mean_along_N, 1e-3 * std::fabs(dem_->mean_along_N));
 }
 
 // What LAMMPS cannot express is refused before any step, naming the key.

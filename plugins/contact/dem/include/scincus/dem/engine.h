@@ -316,13 +316,16 @@ class Engine final : public EngineBase {
   bool history() const { return history_; }
 
   const char* law_name() const override { return Law::kName; }
-  std::string law_description() const override { return Law::describe(p_); }
+  std::string law_description() const override { return Law::describe(p_) + slip_text(); }
   std::string bed_law_description() const override {
     if constexpr (detail::DescribesWithoutBodies<Law>::value) {
-      if (!cfg_.wall_friction_body) return Law::describe_without_bodies(p_);
+      if (!cfg_.wall_friction_body) return Law::describe_without_bodies(p_) + slip_text();
     }
-    return Law::describe(p_);  // a law without the hook: every parameter keys the bed
+    return Law::describe(p_) + slip_text();  // a law without the hook: every parameter keys the bed
   }
+  // Only the non-default slip is named, so the default's texts (and the bed
+  // cache keys made from them) are unchanged.
+  std::string slip_text() const { return cfg_.slip_at_full_radius ? " slip_velocity=full_radius" : ""; }
   const Params& params() const { return p_; }
 
   void set_sleep(const SleepConfig& sleep) override {
@@ -499,11 +502,14 @@ class Engine final : public EngineBase {
               // the contact point is the middle of the overlap (lever arms r - delta/2)
               const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;
               const double li[3] = {-ai * nrm[0], -ai * nrm[1], -ai * nrm[2]};
-              const double lj[3] = {aj * nrm[0], aj * nrm[1], aj * nrm[2]};
               const double wi[3] = {wx_[i], wy_[i], wz_[i]}, wj[3] = {wx_[j], wy_[j], wz_[j]};
+              // the slip's levers: the torque's, or the full radii (EngineConfig::slip_at_full_radius)
+              const double si = cfg_.slip_at_full_radius ? ri : ai, sj = cfg_.slip_at_full_radius ? rj : aj;
+              const double vli[3] = {-si * nrm[0], -si * nrm[1], -si * nrm[2]};
+              const double vlj[3] = {sj * nrm[0], sj * nrm[1], sj * nrm[2]};
               double ui[3], uj[3];
-              detail::cross(wi, li, ui);
-              detail::cross(wj, lj, uj);
+              detail::cross(wi, vli, ui);
+              detail::cross(wj, vlj, uj);
               const double vrel[3] = {vx_[i] + ui[0] - vx_[j] - uj[0], vy_[i] + ui[1] - vy_[j] - uj[1],
                                       vz_[i] + ui[2] - vz_[j] - uj[2]};
               double reff = 0, meff = 0;  // as the pair kernel passes them
@@ -552,8 +558,10 @@ class Engine final : public EngineBase {
         nrm[wp.axis] = wp.sign;
         const double a = r - 0.5 * delta;
         const double lever[3] = {-a * nrm[0], -a * nrm[1], -a * nrm[2]};
+        const double av = cfg_.slip_at_full_radius ? r : a;
+        const double slip_lever[3] = {-av * nrm[0], -av * nrm[1], -av * nrm[2]};
         double u[3];
-        detail::cross(w, lever, u);
+        detail::cross(w, slip_lever, u);
         const double vrel[3] = {vx_[i] + u[0], vy_[i] + u[1], vz_[i] + u[2]};
         const double m = rho43pi * r * r * r;
         double F[3] = {0, 0, 0}, T[3];
@@ -1215,6 +1223,7 @@ class Engine final : public EngineBase {
     const Params p = p_;
     const double rho43pi = cfg_.density * (4.0 / 3.0) * M_PI;
     const double dt = cfg_.dt;
+    const double slip_shift = cfg_.slip_at_full_radius ? 0.0 : 1.0;
     double* HX = kHistory ? L_hist(t, 0) : nullptr;
     double* HY = kHistory ? L_hist(t, 1) : nullptr;
     double* HZ = kHistory ? L_hist(t, 2) : nullptr;
@@ -1258,7 +1267,8 @@ class Engine final : public EngineBase {
         const bool touch = ov > 0;
         const double d = touch ? ov : 0.0;
         const double hd = 0.5 * d;
-        const double Wx = grwx[b] - hd * gwsx[b], Wy = grwy[b] - hd * gwsy[b], Wz = grwz[b] - hd * gwsz[b];
+        const double hs = slip_shift * hd;  // the slip's lever shift: hd, or 0 with the full radii
+        const double Wx = grwx[b] - hs * gwsx[b], Wy = grwy[b] - hs * gwsy[b], Wz = grwz[b] - hs * gwsz[b];
         // relative velocity of the contact point: dv - W x n
         const double vrx = gvx[b] - (Wy * nz - Wz * ny);
         const double vry = gvy[b] - (Wz * nx - Wx * nz);
@@ -1437,8 +1447,10 @@ class Engine final : public EngineBase {
     const double a = r - 0.5 * delta;
     const double lever[3] = {-a * n[0], -a * n[1], -a * n[2]};
     const double w[3] = {wx_[i], wy_[i], wz_[i]};
+    const double av = cfg_.slip_at_full_radius ? r : a;
+    const double slip_lever[3] = {-av * n[0], -av * n[1], -av * n[2]};
     double vr[3];
-    detail::cross(w, lever, vr);
+    detail::cross(w, slip_lever, vr);
     const double vrel[3] = {vx_[i] + vr[0], vy_[i] + vr[1], vz_[i] + vr[2]};
     double f[3], t[3];
     if constexpr (detail::HasTangentialSpring<Law>::value) {

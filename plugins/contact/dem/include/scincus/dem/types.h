@@ -106,6 +106,11 @@ struct EngineConfig {
   int threads = 1;
   double max_speed = 20.0;        // m/s; faster is a fault ("impossible energy")
   bool wall_friction_body = false;  // container walls use mu_bp (else mu_pp)
+  // The rolling part of a particle-particle or particle-wall slip from the
+  // full radii (r_i w_i + r_j w_j, as LAMMPS's pair granular and fix
+  // wall/gran) instead of the contact point's levers r - delta/2 (the
+  // default; the torque lever is r - delta/2 either way).
+  bool slip_at_full_radius = false;
 };
 
 /// Sleeping particles (an approximation, off unless speed_m_s > 0): at each
@@ -235,9 +240,9 @@ class EngineBase {
 /// plugin calls make_engine. Implement it with LawPluginT<Law> (engine.h).
 class LawPlugin : public PluginBase {
  public:
-  // Bump when EngineBase/BedView/BodyState/EngineStats change (5: particle_contacts; 6: phase wall times;
-  // 7: sleeping particles).
-  static constexpr int kAbi = 7;
+  // Bump when EngineBase/BedView/BodyState/EngineStats/EngineConfig change (5: particle_contacts; 6: phase
+  // wall times; 7: sleeping particles; 8: EngineConfig::slip_at_full_radius).
+  static constexpr int kAbi = 8;
   virtual int abi() const { return kAbi; }
   virtual std::unique_ptr<EngineBase> make_engine(const EngineConfig& config) const = 0;
   virtual std::string description() const = 0;
