@@ -3,7 +3,7 @@
 # configure step says so; everything else builds and runs as before.
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
-  pkg_check_modules(LAMMPS QUIET IMPORTED_TARGET liblammps)
+  pkg_check_modules(LAMMPS QUIET IMPORTED_TARGET GLOBAL liblammps)
 endif()
 find_package(MPI QUIET COMPONENTS CXX)
 if(NOT LAMMPS_FOUND OR NOT MPI_CXX_FOUND)
