@@ -126,6 +126,44 @@ TEST_F(LammpsBed, LammpsAgreesWithTheDemEngine) {
   EXPECT_NEAR(one_->mean_along_N, dem_->mean_along_N, 1e-3 * std::fabs(dem_->mean_along_N));
 }
 
+// A short swim (swim_small.yaml: 1.5 cycles at 2 Hz on 8,182 beads) on
+// both engines: the centre of mass from the gait's start to the end. The bed
+// is chaotic, so the two runs part slowly: measured, both forward (heading
+// -1.3 and -0.7 deg), 0.0519 and 0.0551 m/s (6% apart). Bounds: both within
+// 10 deg of +x and 6 deg of each other, speeds within 20%; a robot without
+// the bed's forces (or their torques) does not move forward at all.
+TEST_F(LammpsBed, SameSwimDirectionAndSpeedOnBothEngines) {
+  const std::string scene = source_path("plugins/contact/lammps_bed/tests/swim_small.yaml");
+  struct Travel {
+    double speed_m_s = 0, heading_deg = 0;
+  };
+  auto swim = [&](const std::string& type) {
+    const std::string out = dir_ + "/swim_" + type;
+    const CommandResult r = run_command("'" + std::string(SCINCUS_EXE) + "' run '" + scene +
+                                        "' --threads 1 -q --set contacts.bed.type=" + type + " --out '" + out + "'");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    auto com = read_csv_by_name(out + "/series/com_tracker.csv");
+    const auto& t = com["t_s"];
+    Travel tr;
+    std::size_t start = 0;
+    while (start < t.size() && t[start] < 0.03 - 1e-9) ++start;  // the gait's start (relax_s)
+    if (t.empty() || start >= t.size()) return tr;
+    const std::size_t end = t.size() - 1;
+    const double dx = com["x_m"][end] - com["x_m"][start], dy = com["y_m"][end] - com["y_m"][start];
+    tr.speed_m_s = std::hypot(dx, dy) / (t[end] - t[start]);
+    tr.heading_deg = std::atan2(dy, dx) * 180 / M_PI;
+    return tr;
+  };
+  const Travel dem = swim("dem"), lammps = swim("lammps_bed");
+  std::printf("dem: %.4f m/s at %.2f deg; lammps_bed: %.4f m/s at %.2f deg\n", dem.speed_m_s, dem.heading_deg,
+              lammps.speed_m_s, lammps.heading_deg);
+  EXPECT_GT(dem.speed_m_s, 0.02);
+  EXPECT_LT(std::fabs(dem.heading_deg), 10.0);
+  EXPECT_LT(std::fabs(lammps.heading_deg), 10.0);
+  EXPECT_LT(std::fabs(lammps.heading_deg - dem.heading_deg), 6.0);
+  EXPECT_NEAR(lammps.speed_m_s, dem.speed_m_s, 0.2 * dem.speed_m_s);
+}
+
 // What LAMMPS cannot express is refused before any step, naming the key.
 TEST_F(LammpsBed, RefusesWhatItCannotExpress) {
   const std::string base = "'" + std::string(SCINCUS_EXE) + "' run '" + kScene + "' --threads 1 --out '" + dir_ +
