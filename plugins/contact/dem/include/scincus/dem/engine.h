@@ -29,9 +29,12 @@
 //    pairs' xi are gathered by particle id (the smaller id first, xi as that
 //    particle's displacement relative to the other), counting-sorted by that
 //    id and looked up again for the new pairs, so xi survives re-sorting and
-//    is independent of the thread count. Wall contacts keep xi per particle
-//    and wall (in-plane components, permuted with the particles); body
-//    contacts per body, sorted by particle id.
+//    is independent of the thread count; the gathered springs are held only
+//    during the rebuild. Wall contacts keep xi (in-plane components) per
+//    particle and wall, but only for the particles within reach of that wall
+//    when the list was built (no other can touch it before the next rebuild):
+//    a compact record list, laid out again at each rebuild. Body contacts
+//    keep xi per body, sorted by particle id.
 //
 // Compile with -O3 -fno-math-errno (g++ vectorises sqrt only then) and OpenMP.
 #include <omp.h>
@@ -39,6 +42,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
@@ -348,7 +352,12 @@ class Engine final : public EngineBase {
   void set_container(const Container& c) override {
     cfg_.container = c;
     need_rebuild_ = true;
-    size_wall_history();
+    // A wall switched off loses its springs, one switched on starts without;
+    // the walls kept on keep theirs.
+    lay_out_wall_history([&](int i, int slot, int k) {
+      const std::ptrdiff_t e = wall_record(i, slot);
+      return e >= 0 ? wall_xi_[2 * e + k] : 0.0;
+    });
   }
   int count() const override { return n_; }
   double time_s() const override { return time_; }
@@ -367,12 +376,9 @@ class Engine final : public EngineBase {
     x0_.assign(3 * static_cast<std::size_t>(n_), 0.0);
     // A new particle set starts without contact history.
     for (auto& l : lists_) { l.hx.clear(); l.hy.clear(); l.hz.clear(); }
-    for (auto& w : wall_xi_) for (auto& c : w) c.clear();
-    size_wall_history();
+    clear_wall_history();
     carry_pending_ = false;
-    tmp_.resize(n_);
-    perm_.resize(n_);
-    cellof_.resize(n_);
+    release_pair_carry();
     asleep_.assign(n_, 0);
     slow_checks_.assign(n_, 0);
     need_rebuild_ = true;
@@ -567,10 +573,13 @@ class Engine final : public EngineBase {
         double F[3] = {0, 0, 0}, T[3];
         bool done = false;
         if constexpr (detail::HasTangentialSpring<Law>::value) {
-          if (history_ && wall_xi_[wp.slot][0].size() == static_cast<std::size_t>(n)) {
+          if (history_) {
             double xi[3] = {0, 0, 0};
-            xi[(wp.axis + 1) % 3] = wall_xi_[wp.slot][0][i];
-            xi[(wp.axis + 2) % 3] = wall_xi_[wp.slot][1][i];
+            const std::ptrdiff_t e = wall_record(i, wp.slot);  // none: the spring is zero
+            if (e >= 0) {
+              xi[(wp.axis + 1) % 3] = wall_xi_[2 * e];
+              xi[(wp.axis + 2) % 3] = wall_xi_[2 * e + 1];
+            }
             scalar_contact_history<Law>(p_, delta, nrm, lever, vrel, r, m, muw, 0.0, xi, F, T);
             done = true;
           }
@@ -677,19 +686,27 @@ class Engine final : public EngineBase {
     }
   }
 
+  /// Heap held by the engine's arrays (their capacities): every array it
+  /// keeps, per particle, pair, contact, thread or body. Buffers that only a
+  /// rebuild uses are released after it and count only while held.
   std::size_t bytes() const {
     std::size_t b = 0;
-    for (const auto* a : {&x_, &y_, &z_, &r_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &x0_, &tmp_})
-      b += a->capacity() * sizeof(double);
-    b += (id_.capacity() + perm_.capacity() + cellof_.capacity() + cell_start_.capacity()) * 4;
-    for (const auto& l : lists_)
-      b += (l.i.capacity() + l.j.capacity()) * 4 + (l.hx.capacity() + l.hy.capacity() + l.hz.capacity()) * 8;
-    for (const auto& w : wall_xi_) for (const auto& c : w) b += c.capacity() * sizeof(double);
-    b += wall_xi_set_.capacity() + asleep_.capacity() + slow_checks_.capacity() + flags_tmp_.capacity();
-    for (const auto& v : body_xi_) b += v.capacity() * sizeof(BodyContactXi);
-    for (const auto& v : body_xi_next_) b += v.capacity() * sizeof(BodyContactXi);
-    b += carry_.capacity() * sizeof(PairXi) * 2 + carry_start_.capacity() * 4;
-    for (const auto& f : bufs_) b += f.f.capacity() * sizeof(double);
+    const auto add = [&b](const auto& v) {
+      b += v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type);
+    };
+    for (const auto* a : {&x_, &y_, &z_, &r_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &x0_}) add(*a);
+    add(id_); add(cellof_); add(cell_start_);
+    add(lists_);
+    for (const auto& l : lists_) { add(l.i); add(l.j); add(l.hx); add(l.hy); add(l.hz); }
+    add(wall_near_); add(wall_at_); add(wall_xi_); add(wall_xi_set_);
+    add(asleep_); add(slow_checks_); add(flags_tmp_);
+    add(body_xi_); add(body_xi_next_);
+    for (const auto& v : body_xi_) add(v);
+    for (const auto& v : body_xi_next_) add(v);
+    add(carry_); add(carry_start_);
+    add(bufs_);
+    for (const auto& f : bufs_) add(f.f);
+    add(range_); add(bodies_); add(loads_); add(thread_max_); add(thread_bad_);
     return b;
   }
 
@@ -807,7 +824,8 @@ class Engine final : public EngineBase {
   static void advance_body(BodyState& b, double t) { detail::advance_body(b, t); }
 
   // ---- neighbour list -------------------------------------------------
-  void rebuild() {
+  // Returns whether the sort kept the memory order (rebuild_list_at_reference).
+  bool rebuild() {
     need_rebuild_ = false;
     ++rebuilds_;
     const int n = n_;
@@ -843,47 +861,50 @@ class Engine final : public EngineBase {
     for (int k = 0; k < 3; ++k) { glo_[k] = lo[k]; gnc_[k] = nc[k]; gax_[k] = ax[k]; }
     ginv_ = 1.0 / cell;
     const long long ncell = static_cast<long long>(nc[0]) * nc[1] * nc[2];
+    // cellof_, perm and the sort's buffers serve this rebuild only: allocated
+    // here, released at its end (not held between rebuilds).
     cell_start_.assign(ncell + 1, 0);
+    cellof_.resize(n);
     for (int i = 0; i < n; ++i) {
       const int c = cell_index(x_[i], y_[i], z_[i]);
       cellof_[i] = c;
       ++cell_start_[c + 1];
     }
     for (long long c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+    std::vector<std::int32_t> perm(n);  // stable counting sort: perm[new] = old
     {
-      // stable counting sort: perm_[new] = old
-      std::vector<std::int32_t>& fill = scratch_;
-      fill.assign(cell_start_.begin(), cell_start_.end() - 1);
-      for (int i = 0; i < n; ++i) perm_[fill[cellof_[i]]++] = i;
+      std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+      for (int i = 0; i < n; ++i) perm[fill[cellof_[i]]++] = i;
     }
-    for (auto* a : {&x_, &y_, &z_, &r_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_}) {
-      std::vector<double>& src = *a;
-      for (int k = 0; k < n; ++k) tmp_[k] = src[perm_[k]];
-      src.swap(tmp_);
-    }
-    for (auto& w : wall_xi_)
-      for (auto& src : w) {
-        if (src.empty()) continue;
-        for (int k = 0; k < n; ++k) tmp_[k] = src[perm_[k]];
-        src.swap(tmp_);
+    {
+      std::vector<double> tmp(n);
+      for (auto* a : {&x_, &y_, &z_, &r_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_}) {
+        std::vector<double>& src = *a;
+        for (int k = 0; k < n; ++k) tmp[k] = src[perm[k]];
+        src.swap(tmp);
       }
-    if (history_) index_wall_history();
+    }
     if (sleeping())
       for (auto* a : {&asleep_, &slow_checks_}) {
         std::vector<std::uint8_t>& src = *a;
         flags_tmp_.resize(n);
-        for (int k = 0; k < n; ++k) flags_tmp_[k] = src[perm_[k]];
+        for (int k = 0; k < n; ++k) flags_tmp_[k] = src[perm[k]];
         src.swap(flags_tmp_);
       }
     {
-      std::vector<std::int32_t>& t = scratch_;
-      t.resize(n);
-      for (int k = 0; k < n; ++k) t[k] = id_[perm_[k]];
+      std::vector<std::int32_t> t(n);
+      for (int k = 0; k < n; ++k) t[k] = id_[perm[k]];
       id_.swap(t);
-      for (int k = 0; k < n; ++k) t[k] = cellof_[perm_[k]];
+      for (int k = 0; k < n; ++k) t[k] = cellof_[perm[k]];
       cellof_.swap(t);
     }
     for (int i = 0; i < n; ++i) { x0_[3 * i] = x_[i]; x0_[3 * i + 1] = y_[i]; x0_[3 * i + 2] = z_[i]; }
+    // the wall springs, carried to the new order, for the walls in reach of x0_
+    if (history_)
+      lay_out_wall_history([&](int k, int slot, int c) {
+        const std::ptrdiff_t e = wall_record(perm[k], slot);
+        return e >= 0 ? wall_xi_[2 * e + c] : 0.0;
+      });
 
     // per-thread particle ranges and half lists
     const int T = nthreads_;
@@ -896,16 +917,28 @@ class Engine final : public EngineBase {
       const int t = omp_get_thread_num();
       build_pairs(t);
       if (sleeping()) drop_sleeping_pairs(t);
+      // the list is held until the next rebuild: no spare capacity from its growth
+      lists_[t].i.shrink_to_fit();
+      lists_[t].j.shrink_to_fit();
       if (history_) apply_pair_history(t);
     }
+    if (history_) release_pair_carry();
+    std::vector<std::int32_t>().swap(cellof_);
     for (int t = 0; t < T; ++t) {
       ForceBuffer& b = bufs_[t];
       b.lo = range_[t];
       int hi = range_[t + 1];
       for (auto j : lists_[t].j) hi = std::max(hi, j + 1);
       b.hi = hi;
-      b.f.resize(6 * static_cast<std::size_t>(hi - b.lo));
+      // Exactly sized (it is held until the next rebuild): resize's growth
+      // would double it for a reach grown by a particle. Its contents need not
+      // survive: pair_forces clears it every step.
+      const std::size_t need = 6 * static_cast<std::size_t>(hi - b.lo);
+      if (b.f.size() != need || b.f.capacity() != need) std::vector<double>(need).swap(b.f);
     }
+    for (int k = 0; k < n; ++k)
+      if (perm[k] != k) return false;
+    return true;
   }
 
   // The list in use was built when the particles stood at x0_, already
@@ -917,9 +950,7 @@ class Engine final : public EngineBase {
       cx[i] = x_[i]; cy[i] = y_[i]; cz[i] = z_[i];
       x_[i] = x0_[3 * i]; y_[i] = x0_[3 * i + 1]; z_[i] = x0_[3 * i + 2];
     }
-    rebuild();
-    for (int k = 0; k < n_; ++k)
-      if (perm_[k] != k) throw InputError("DEM checkpoint: particle order does not match its neighbour list (corrupt)");
+    if (!rebuild()) throw InputError("DEM checkpoint: particle order does not match its neighbour list (corrupt)");
     x_.swap(cx); y_.swap(cy); z_.swap(cz);
   }
 
@@ -933,9 +964,7 @@ class Engine final : public EngineBase {
   // carry_ := the touching pairs' xi from the lists in use (ids of the
   // current memory order), counting-sorted by the smaller id.
   void gather_pair_history() {
-    scratch_carry_.clear();
-    for_each_pair_xi([&](const PairXi& e) { scratch_carry_.push_back(e); });
-    index_pair_history();
+    index_pair_history([&](auto&& put) { for_each_pair_xi(put); });
   }
 
   // Calls put(PairXi) for each touching pair of the lists in use, keyed by
@@ -953,47 +982,113 @@ class Engine final : public EngineBase {
     }
   }
 
-  // The wall histories of the walls that are on, one entry per particle.
-  void size_wall_history() {
-    for (int s = 0; s < 6; ++s)
-      for (auto& v : wall_xi_[s]) {
-        if (!history_ || !wall_on(s)) v.clear();
-        else if (static_cast<int>(v.size()) != n_) v.assign(n_, 0.0);
-      }
-    index_wall_history();
+  static int wall_axis(int slot) { return slot < 2 ? 2 : slot < 4 ? 0 : 1; }
+  static int bit_count(unsigned m) {
+    int c = 0;
+    for (; m; m &= m - 1) ++c;
+    return c;
   }
 
+  // Index into wall_xi_ (of 2) of particle i's record for wall `slot`; -1
+  // when it has none (its spring there is zero). A particle's records follow
+  // one another, by slot.
+  std::ptrdiff_t wall_record(int i, int slot) const {
+    const unsigned near = wall_near_[i], bit = 1u << slot;
+    if (!(near & bit)) return -1;
+    return static_cast<std::ptrdiff_t>(wall_at_[i]) + bit_count(near & (bit - 1));
+  }
+
+  // No wall springs (a new particle set).
+  void clear_wall_history() {
+    const std::size_t n = history_ ? n_ : 0;
+    wall_near_.assign(n, 0);
+    wall_at_.assign(n, 0);
+    std::vector<double>().swap(wall_xi_);
+    wall_xi_set_.assign(n, 0);
+  }
+
+  // Lays out the wall records afresh for the particles in their memory
+  // order: particle i gets one for each wall that is on and is within reach
+  // of x0_ (closer than r + skin: while the list is in use no particle moves
+  // more than skin/2 from x0_, so no farther wall is touched before the next
+  // rebuild), or where xi_of(i, slot, c) is not +0.0 (kept bit for bit: a
+  // record holds what the per-particle arrays did). Other springs are zero.
   // Bit `slot` of wall_xi_set_[i]: particle i may hold a wall spring there
   // (clear: its xi is exactly zero). The integration then touches a
-  // particle's six wall springs only where one is loaded, not every step.
-  void index_wall_history() {
-    wall_xi_set_.assign(history_ ? n_ : 0, 0);
-    if (!history_) return;
-    for (int s = 0; s < 6; ++s) {
-      if (wall_xi_[s][0].size() != static_cast<std::size_t>(n_)) continue;
-      for (int i = 0; i < n_; ++i)
-        if (wall_xi_[s][0][i] != 0 || wall_xi_[s][1][i] != 0) wall_xi_set_[i] |= std::uint8_t(1u << s);
+  // particle's wall springs only where one is loaded, not every step.
+  template <class XiOf>
+  void lay_out_wall_history(XiOf&& xi_of) {
+    const int n = history_ ? n_ : 0;
+    std::vector<std::uint8_t> near(n, 0), set(n, 0);
+    std::vector<std::int32_t> at(n, 0);
+    const Container& c = cfg_.container;
+    const auto kept = [](double v) { return v != 0 || std::signbit(v); };
+    std::int32_t records = 0;
+    for (int i = 0; i < n; ++i) {
+      const double reach_m = r_[i] + cfg_.skin;
+      unsigned m = 0;
+      for (int s = 0; s < 6; ++s) {
+        if (!wall_on(s)) continue;
+        const int axis = wall_axis(s);
+        const double x0 = x0_[3 * static_cast<std::size_t>(i) + axis];
+        const double gap_m = s % 2 == 0 ? x0 - c.lo[axis] : c.hi[axis] - x0;
+        if (gap_m < reach_m || kept(xi_of(i, s, 0)) || kept(xi_of(i, s, 1))) m |= 1u << s;
+      }
+      near[i] = static_cast<std::uint8_t>(m);
+      at[i] = records;
+      records += bit_count(m);
     }
+    std::vector<double> xi(2 * static_cast<std::size_t>(records));
+    for (int i = 0; i < n; ++i) {
+      std::size_t e = at[i];
+      for (int s = 0; s < 6; ++s) {
+        if (!(near[i] & (1u << s))) continue;
+        const double a = xi_of(i, s, 0), b = xi_of(i, s, 1);
+        xi[2 * e] = a;
+        xi[2 * e + 1] = b;
+        ++e;
+        if (a != 0 || b != 0) set[i] |= std::uint8_t(1u << s);
+      }
+    }
+    wall_near_.swap(near);
+    wall_at_.swap(at);
+    wall_xi_.swap(xi);
+    wall_xi_set_.swap(set);
   }
 
-  // Counting sort of scratch_carry_ by `a` into carry_ / carry_start_.
-  void index_pair_history() {
+  // carry_ / carry_start_ := the pairs that for_each(put) gives, counting-
+  // sorted by `a` (stable: in the order given). for_each runs three times
+  // (largest id, counts, entries) so that no unsorted copy is held.
+  template <class ForEach>
+  void index_pair_history(ForEach&& for_each) {
     std::int32_t max_id = -1;
     for (int i = 0; i < n_; ++i) max_id = std::max(max_id, id_[i]);
-    for (const auto& e : scratch_carry_) max_id = std::max(max_id, e.a);
-    carry_start_.assign(static_cast<std::size_t>(max_id) + 2, 0);
-    for (const auto& e : scratch_carry_) ++carry_start_[e.a + 1];
+    for_each([&](const PairXi& e) { max_id = std::max(max_id, e.a); });
+    std::vector<std::int32_t>(static_cast<std::size_t>(max_id) + 2, 0).swap(carry_start_);
+    for_each([&](const PairXi& e) { ++carry_start_[e.a + 1]; });
     for (std::size_t k = 1; k < carry_start_.size(); ++k) carry_start_[k] += carry_start_[k - 1];
-    carry_.resize(scratch_carry_.size());
-    scratch_.assign(carry_start_.begin(), carry_start_.end() - 1);
-    for (const auto& e : scratch_carry_) carry_[scratch_[e.a]++] = e;
+    std::vector<PairXi>(static_cast<std::size_t>(carry_start_.back())).swap(carry_);
+    std::vector<std::int32_t> fill(carry_start_.begin(), carry_start_.end() - 1);
+    for_each([&](const PairXi& e) { carry_[fill[e.a]++] = e; });
+  }
+
+  // The carried springs serve only the lookups of a rebuild (or a load).
+  void release_pair_carry() {
+    std::vector<PairXi>().swap(carry_);
+    std::vector<std::int32_t>().swap(carry_start_);
+  }
+
+  // Sets h to np zeros, its capacity exactly np (it is held until the next rebuild).
+  static void assign_exact(std::vector<double>& h, std::size_t np) {
+    if (h.capacity() != np) std::vector<double>(np, 0.0).swap(h);
+    else h.assign(np, 0.0);
   }
 
   // xi of thread t's new pairs from carry_ (zero for new contacts).
   void apply_pair_history(int t) {
     PairList& L = lists_[t];
     const std::size_t np = L.i.size();
-    L.hx.assign(np, 0.0); L.hy.assign(np, 0.0); L.hz.assign(np, 0.0);
+    assign_exact(L.hx, np); assign_exact(L.hy, np); assign_exact(L.hz, np);
     if (carry_.empty()) return;
     const std::int32_t top = static_cast<std::int32_t>(carry_start_.size()) - 1;
     for (std::size_t k = 0; k < np; ++k) {
@@ -1023,7 +1118,17 @@ class Engine final : public EngineBase {
     }
     out.vector(ab);
     out.vector(xi);
-    for (const auto& w : wall_xi_) for (const auto& c : w) out.vector(c);
+    // The wall springs as one array per wall and component, a value per
+    // particle (zero without a record) for the walls that are on.
+    for (int s = 0; s < 6; ++s)
+      for (int c = 0; c < 2; ++c) {
+        std::vector<double> v(wall_on(s) ? n_ : 0, 0.0);
+        for (std::size_t i = 0; i < v.size(); ++i) {
+          const std::ptrdiff_t e = wall_record(static_cast<int>(i), s);
+          if (e >= 0) v[i] = wall_xi_[2 * e + c];
+        }
+        out.vector(v);
+      }
     out.value<std::int32_t>(static_cast<std::int32_t>(body_xi_.size()));
     for (const auto& v : body_xi_) {
       std::vector<std::int32_t> ids;
@@ -1047,7 +1152,7 @@ class Engine final : public EngineBase {
     for (int s = 0; s < 6; ++s)
       for (int c = 0; c < 2; ++c) {
         in.vector(walls[s][c]);
-        ok = ok && walls[s][c].size() == wall_xi_[s][c].size();
+        ok = ok && walls[s][c].size() == (wall_on(s) ? static_cast<std::size_t>(n_) : 0);
         for (double v : walls[s][c]) ok = ok && std::isfinite(v);
       }
     const auto nb = in.value<std::int32_t>();
@@ -1065,17 +1170,18 @@ class Engine final : public EngineBase {
       }
     }
     if (!ok) throw InputError("DEM checkpoint: contact history inconsistent with the particles (corrupt)");
-    scratch_carry_.clear();
-    for (std::size_t e = 0; e < ne; ++e)
-      scratch_carry_.push_back({ab[2 * e], ab[2 * e + 1], {xi[3 * e], xi[3 * e + 1], xi[3 * e + 2]}});
-    index_pair_history();
+    index_pair_history([&](auto&& put) {
+      for (std::size_t e = 0; e < ne; ++e)
+        put(PairXi{ab[2 * e], ab[2 * e + 1], {xi[3 * e], xi[3 * e + 1], xi[3 * e + 2]}});
+    });
     if (need_rebuild) {
       carry_pending_ = true;  // the next rebuild starts from these, as the saved run's would have
     } else {
       for (int t = 0; t < static_cast<int>(lists_.size()); ++t) apply_pair_history(t);
+      release_pair_carry();
     }
-    for (int s = 0; s < 6; ++s) for (int c = 0; c < 2; ++c) wall_xi_[s][c].swap(walls[s][c]);
-    index_wall_history();
+    // x0_ is the list's reference here (loaded, or rebuilt at it)
+    lay_out_wall_history([&](int i, int slot, int c) { return walls[slot][c].empty() ? 0.0 : walls[slot][c][i]; });
     body_xi_.swap(bodies);
     body_xi_next_.assign(body_xi_.size(), {});
   }
@@ -1166,8 +1272,14 @@ class Engine final : public EngineBase {
 
   void build_pairs(int t) {
     PairList& L = lists_[t];
+    // Room for the last list's count and a sixteenth more (the count changes
+    // little between rebuilds), so the list seldom grows by doubling while
+    // built; the rebuild then trims it to its size.
+    const std::size_t expect = L.i.size() + L.i.size() / 16 + 64;
     L.i.clear();
     L.j.clear();
+    L.i.reserve(expect);
+    L.j.reserve(expect);
     const int a = range_[t], b = range_[t + 1];
     const double skin = cfg_.skin;
     const int n0 = gnc_[gax_[0]], n1 = gnc_[gax_[1]], n2 = gnc_[gax_[2]];
@@ -1427,17 +1539,20 @@ class Engine final : public EngineBase {
 
   // Wall contact of particle i with the plane whose inward normal is +-axis.
   // slot: the wall's history slot (wall_on); its xi has the two in-plane
-  // components (axis + 1, axis + 2).
-  inline void wall(int i, int axis, double sign, double plane, double mu, int slot, double F[3], double T[3]) {
+  // components (axis + 1, axis + 2). unrecorded: set when the contact's
+  // spring had no record to go to (see integrate).
+  inline void wall(int i, int axis, double sign, double plane, double mu, int slot, double F[3], double T[3],
+                   bool& unrecorded) {
     const double pos[3] = {x_[i], y_[i], z_[i]};
     const double r = r_[i];
     const double delta = r - sign * (pos[axis] - plane);
     const int c1 = (axis + 1) % 3, c2 = (axis + 2) % 3;
     const std::uint8_t bit = std::uint8_t(1u << slot);
     if (!(delta > 0)) {
-      if (history_ && (wall_xi_set_[i] & bit)) {
-        wall_xi_[slot][0][i] = 0;
-        wall_xi_[slot][1][i] = 0;
+      if (history_ && (wall_xi_set_[i] & bit)) {  // set: it has a record
+        double* h = wall_xi_.data() + 2 * wall_record(i, slot);
+        h[0] = 0;
+        h[1] = 0;
         wall_xi_set_[i] &= std::uint8_t(~bit);
       }
       return;
@@ -1455,16 +1570,21 @@ class Engine final : public EngineBase {
     double f[3], t[3];
     if constexpr (detail::HasTangentialSpring<Law>::value) {
       if (history_) {
+        const std::ptrdiff_t e = wall_record(i, slot);
         double xi[3] = {0, 0, 0};
         if (wall_xi_set_[i] & bit) {
-          xi[c1] = wall_xi_[slot][0][i];
-          xi[c2] = wall_xi_[slot][1][i];
+          xi[c1] = wall_xi_[2 * e];
+          xi[c2] = wall_xi_[2 * e + 1];
         }
         scalar_contact_history<Law>(p_, delta, n, lever, vrel, r, sphere_mass(cfg_.density, r), mu, cfg_.dt, xi, f,
                                     t);
-        wall_xi_[slot][0][i] = xi[c1];
-        wall_xi_[slot][1][i] = xi[c2];
-        wall_xi_set_[i] |= bit;
+        if (e >= 0) {
+          wall_xi_[2 * e] = xi[c1];
+          wall_xi_[2 * e + 1] = xi[c2];
+          wall_xi_set_[i] |= bit;
+        } else {
+          unrecorded = true;
+        }
         for (int k = 0; k < 3; ++k) { F[k] += f[k]; T[k] += t[k]; }
         return;
       }
@@ -1528,6 +1648,7 @@ class Engine final : public EngineBase {
     const double vmax2 = cfg_.max_speed * cfg_.max_speed;
     double dm = 0;
     int first_bad = -1;
+    bool unrecorded = false;
     const std::uint8_t* asleep = sleeping() ? asleep_.data() : nullptr;
     for (int i = a; i < b; ++i) {
       if (asleep && asleep[i]) continue;  // held where it fell asleep, at rest
@@ -1540,10 +1661,16 @@ class Engine final : public EngineBase {
         Tq[0] += B.comp(3)[k]; Tq[1] += B.comp(4)[k]; Tq[2] += B.comp(5)[k];
       }
       const double r = r_[i];
-      if (c.floor) wall(i, 2, 1.0, c.lo[2], muw, 0, F, Tq);
-      if (c.lid) wall(i, 2, -1.0, c.hi[2], muw, 1, F, Tq);
-      if (c.side_x) { wall(i, 0, 1.0, c.lo[0], muw, 2, F, Tq); wall(i, 0, -1.0, c.hi[0], muw, 3, F, Tq); }
-      if (c.side_y) { wall(i, 1, 1.0, c.lo[1], muw, 4, F, Tq); wall(i, 1, -1.0, c.hi[1], muw, 5, F, Tq); }
+      if (c.floor) wall(i, 2, 1.0, c.lo[2], muw, 0, F, Tq, unrecorded);
+      if (c.lid) wall(i, 2, -1.0, c.hi[2], muw, 1, F, Tq, unrecorded);
+      if (c.side_x) {
+        wall(i, 0, 1.0, c.lo[0], muw, 2, F, Tq, unrecorded);
+        wall(i, 0, -1.0, c.hi[0], muw, 3, F, Tq, unrecorded);
+      }
+      if (c.side_y) {
+        wall(i, 1, 1.0, c.lo[1], muw, 4, F, Tq, unrecorded);
+        wall(i, 1, -1.0, c.hi[1], muw, 5, F, Tq, unrecorded);
+      }
       const double mass = rho43pi * r * r * r;
       const double im = 1.0 / mass;
       const double iI = 2.5 * im / (r * r);
@@ -1564,6 +1691,10 @@ class Engine final : public EngineBase {
       if (c.side_y) ok = ok && py >= c.lo[1] && py <= c.hi[1];
       if (!ok && first_bad < 0) first_bad = i;
     }
+    // A wall spring without a record means that a particle touched a wall
+    // out of reach of x0_, which the rebuild check rules out: should it ever
+    // happen, the list is rebuilt at once (its records laid out again).
+    if (unrecorded) dm = std::numeric_limits<double>::infinity();
     dmax = dm;
     bad = first_bad;
   }
@@ -1593,12 +1724,18 @@ class Engine final : public EngineBase {
   Params p_;
   bool history_ = false;
   // contact history (empty unless history_)
-  std::vector<double> wall_xi_[6][2];  // [slot][in-plane component][particle, memory order]
-  std::vector<std::uint8_t> wall_xi_set_;  // per particle, bit slot: wall_xi_[slot] may be nonzero
+  // Wall springs: records of the two in-plane components, for the particles
+  // within reach of a wall (lay_out_wall_history); per particle, memory order:
+  std::vector<std::uint8_t> wall_near_;    // bit slot: it has a record for that wall
+  std::vector<std::int32_t> wall_at_;      // its first record (the others follow, by slot)
+  std::vector<double> wall_xi_;            // 2 per record
+  std::vector<std::uint8_t> wall_xi_set_;  // bit slot: that spring may be nonzero
   std::vector<std::vector<BodyContactXi>> body_xi_, body_xi_next_;  // per body, sorted by id
-  std::vector<PairXi> carry_, scratch_carry_;  // touching pairs' xi between a list and the next
-  std::vector<std::int32_t> carry_start_;      // carry_ index by the smaller id
-  bool carry_pending_ = false;                 // carry_ loaded from a checkpoint for the next rebuild
+  // Touching pairs' xi from a list to the next: held only during a rebuild,
+  // or from a checkpoint's load to the next rebuild (carry_pending_).
+  std::vector<PairXi> carry_;
+  std::vector<std::int32_t> carry_start_;  // carry_ index by the smaller id
+  bool carry_pending_ = false;             // carry_ loaded from a checkpoint for the next rebuild
   int nthreads_ = 1;
   int n_ = 0;
   double rmax_ = 0;
@@ -1616,8 +1753,9 @@ class Engine final : public EngineBase {
   bool need_rebuild_ = true;
   std::vector<double> x_, y_, z_, r_, vx_, vy_, vz_, wx_, wy_, wz_;
   std::vector<std::int32_t> id_;
-  std::vector<double> x0_, tmp_;
-  std::vector<std::int32_t> perm_, cellof_, cell_start_, scratch_;
+  std::vector<double> x0_;
+  std::vector<std::int32_t> cellof_;  // during a rebuild only
+  std::vector<std::int32_t> cell_start_;
   double glo_[3] = {0, 0, 0}, ginv_ = 1;
   int gnc_[3] = {1, 1, 1}, gax_[3] = {0, 1, 2};
   std::vector<PairList> lists_;
