@@ -1,5 +1,6 @@
 #!/bin/sh
-# Builds the teaching videos of docs/rendering.md (each under a minute).
+# Builds the teaching videos of docs/rendering.md: renders take seconds, the granular
+# demos first run their reduced swims (about an hour each on one thread; scenes/demos/README.md).
 #   scenes/demos/make_demos.sh [rigid_floor] [subsurface_top] [surface_vs_buried]
 #                              [rigid_vs_granular] [impact_side]     (default: all)
 # SCINCUS names the `scincus` program (default build/scincus); OUT the folder
