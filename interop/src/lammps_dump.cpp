@@ -25,8 +25,10 @@ std::string LammpsDumpWriter::frame_text(const ParticleFrame& f, const DumpBox* 
     if (n == 0) lo[k] = hi[k] = 0;
   std::string t;
   char line[256];
+  // TIME before TIMESTEP, as LAMMPS's `dump_modify time yes` writes it (its
+  // read_dump takes no other order)
   std::snprintf(line, sizeof line,
-                "ITEM: TIMESTEP\n%zu\nITEM: TIME\n%.17g\nITEM: NUMBER OF ATOMS\n%zu\nITEM: BOX BOUNDS", index, f.time_s,
+                "ITEM: TIME\n%.17g\nITEM: TIMESTEP\n%zu\nITEM: NUMBER OF ATOMS\n%zu\nITEM: BOX BOUNDS", f.time_s, index,
                 n);
   t += line;
   double blo[3], bhi[3];
@@ -46,8 +48,9 @@ std::string LammpsDumpWriter::frame_text(const ParticleFrame& f, const DumpBox* 
   const std::vector<std::int32_t> type = size_class_types(f.radius);
   t.reserve(t.size() + n * kDumpBytesPerParticle);
   for (std::size_t i = 0; i < n; ++i) {
-    int k = std::snprintf(line, sizeof line, "%d %d %.9g %.9g %.9g %.9g", f.id[i], type[i], f.radius[i], f.x[i], f.y[i],
-                          f.z[i]);
+    // LAMMPS atom ids start at 1 (0 is refused by its readers): the particle's id + 1
+    int k = std::snprintf(line, sizeof line, "%d %d %.9g %.9g %.9g %.9g", f.id[i] + 1, type[i], f.radius[i], f.x[i],
+                          f.y[i], f.z[i]);
     if (velocity)
       k += std::snprintf(line + k, sizeof line - k, " %.6g %.6g %.6g", f.vx[i], f.vy[i], f.vz[i]);
     else if (speed)
@@ -64,7 +67,7 @@ void LammpsDumpWriter::open(const std::string& path, std::size_t keep_frames) {
   frames_ = 0;
   long keep_bytes = 0;
   if (keep_frames > 0) {
-    // find where frame keep_frames starts: the (keep_frames+1)-th "ITEM: TIMESTEP" line
+    // find where frame keep_frames starts: the (keep_frames+1)-th "ITEM: TIME" line
     std::FILE* in = std::fopen(path.c_str(), "rb");
     if (in) {
       std::vector<char> text;
@@ -72,7 +75,7 @@ void LammpsDumpWriter::open(const std::string& path, std::size_t keep_frames) {
       std::size_t got;
       while ((got = std::fread(buf, 1, sizeof buf, in)) > 0) text.insert(text.end(), buf, buf + got);
       std::fclose(in);
-      const std::string marker = "ITEM: TIMESTEP\n";
+      const std::string marker = "ITEM: TIME\n";
       std::size_t at = 0, seen = 0;
       keep_bytes = static_cast<long>(text.size());
       const std::string s(text.begin(), text.end());

@@ -52,10 +52,10 @@ TEST(LammpsDump, FrameHeaderAndAtoms) {
   const ParticleFrame f = frame(0.03, 7, true);
   const auto l = lines(LammpsDumpWriter::frame_text(f, &box, 3));
   ASSERT_EQ(l.size(), 11u + 7);
-  EXPECT_EQ(l[0], "ITEM: TIMESTEP");
-  EXPECT_EQ(l[1], "3");
-  EXPECT_EQ(l[2], "ITEM: TIME");
-  EXPECT_EQ(std::stod(l[3]), 0.03);
+  EXPECT_EQ(l[0], "ITEM: TIME");
+  EXPECT_EQ(std::stod(l[1]), 0.03);
+  EXPECT_EQ(l[2], "ITEM: TIMESTEP");
+  EXPECT_EQ(l[3], "3");
   EXPECT_EQ(l[4], "ITEM: NUMBER OF ATOMS");
   EXPECT_EQ(l[5], "7");
   EXPECT_EQ(l[6], "ITEM: BOX BOUNDS ff ff fs");
@@ -72,7 +72,7 @@ TEST(LammpsDump, FrameHeaderAndAtoms) {
     double r, x, y, z, vx, vy, vz;
     a >> id >> type >> r >> x >> y >> z >> vx >> vy >> vz;
     ASSERT_FALSE(a.fail()) << l[11 + i];
-    EXPECT_EQ(id, 6 - i);
+    EXPECT_EQ(id, 6 - i + 1);  // LAMMPS numbers atoms from 1
     EXPECT_EQ(type, i % 3 == 0 ? 2 : 1);  // the larger beads are class 2
     EXPECT_EQ(r, f.radius[i]);
     EXPECT_NEAR(x, f.x[i], 1e-10);  // 9 significant digits
@@ -113,9 +113,50 @@ TEST(LammpsDump, FileAppendsFramesAndResumeCutsBack) {
   w.close();
   const auto l = lines(scincus::test::read_text(path));
   ASSERT_EQ(l.size(), 3u * (11 + 5));
-  EXPECT_EQ(l[16 + 3], "0.10000000000000001");  // frame 1 kept as it was
-  EXPECT_EQ(l[32 + 1], "2");
-  EXPECT_EQ(std::stod(l[32 + 3]), 7);
+  EXPECT_EQ(l[16 + 1], "0.10000000000000001");  // frame 1 kept as it was
+  EXPECT_EQ(l[32 + 3], "2");
+  EXPECT_EQ(std::stod(l[32 + 1]), 7);
+}
+
+// LAMMPS itself reads a frame back (read_dump), with Debian's `lmp` when it
+// is installed (setup.sh installs it for the lammps_bed plugin): the ids,
+// positions and velocities it holds afterwards are the frame's.
+TEST(LammpsDump, LammpsReadDumpReadsAFrame) {
+  if (scincus::test::run_command("command -v lmp").exit_code != 0) GTEST_SKIP() << "lmp (Debian's lammps) not installed";
+  const std::string dir = scincus::test::make_temp_dir("dump_lmp");
+  const ParticleFrame f = frame(0.25, 6, true);
+  {
+    LammpsDumpWriter w;
+    w.open(dir + "/bed.lammpstrj");
+    w.write(frame(0.0, 6, true), nullptr);
+    w.write(f, nullptr);
+  }
+  scincus::test::write_text(dir + "/in.read", R"(units si
+atom_style sphere
+atom_modify map array
+boundary s s s
+region b block 0 0.2 0 0.1 0 0.1
+create_box 2 b
+read_dump bed.lammpstrj 1 x y z vx vy vz add keep box yes
+write_dump all custom back.txt id x y z vx vy vz modify sort id format float %.9g
+)");
+  const auto r = scincus::test::run_command("cd '" + dir + "' && lmp -in in.read -log none -screen none");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto l = lines(scincus::test::read_text(dir + "/back.txt"));
+  ASSERT_EQ(l.size(), 9u + 6);
+  for (int k = 0; k < 6; ++k) {
+    std::istringstream a(l[9 + k]);
+    int id;
+    double x, y, z, vx, vy, vz;
+    a >> id >> x >> y >> z >> vx >> vy >> vz;
+    ASSERT_FALSE(a.fail()) << l[9 + k];
+    const int i = 6 - id;  // the frame's particle i has id 5 - i, LAMMPS id 6 - i
+    ASSERT_GE(i, 0);
+    EXPECT_NEAR(x, f.x[i], 1e-10);
+    EXPECT_NEAR(z, f.z[i], 1e-10);
+    EXPECT_EQ(vy, f.vy[i]);
+  }
+  scincus::test::run_command("rm -rf '" + dir + "'");
 }
 
 }  // namespace

@@ -3,10 +3,10 @@
 // (and LAMMPS' own tools read). One file holds every frame, appended and
 // flushed as it is written:
 //
-//   ITEM: TIMESTEP
-//   3                                   the frame's number (0, 1, ...)
 //   ITEM: TIME
 //   0.03                                simulated time (s)
+//   ITEM: TIMESTEP
+//   3                                   the frame's number (0, 1, ...)
 //   ITEM: NUMBER OF ATOMS
 //   1200
 //   ITEM: BOX BOUNDS ff ff fs           per axis: f a container wall, s the particles' extent
@@ -16,7 +16,8 @@
 //   ITEM: ATOMS id type radius x y z vx vy vz
 //   ...                                 one line per particle (SI units)
 //
-// The columns are `id type radius x y z` then `vx vy vz` when the frame has
+// The columns are `id type radius x y z` (id: the particle's id + 1, as
+// LAMMPS numbers atoms from 1) then `vx vy vz` when the frame has
 // velocities, else `speed` when it has that; type is size_class_types().
 #include <cstdio>
 #include <string>

@@ -157,10 +157,11 @@ TEST(DemSnapshots, FormatChoiceAndFinalOnly) {
   const LatticeRun dump = run_lattice("dem_snap_dump", "    snapshot_final: true\n    snapshot_format: lammps_dump\n");
   EXPECT_FALSE(scincus::test::file_exists(dump.out + "/vtk"));
   const std::string text = read_text(dump.out + "/dump/dem.lammpstrj");
-  const std::string head = "ITEM: TIMESTEP\n0\nITEM: TIME\n";
+  const std::string head = "ITEM: TIME\n";
   ASSERT_EQ(text.rfind(head, 0), 0u) << text.substr(0, 80);
   EXPECT_NEAR(std::stod(text.substr(head.size())), 0.01, 1e-12);  // the end state only
-  EXPECT_EQ(text.find("ITEM: TIMESTEP", 1), std::string::npos);
+  EXPECT_NE(text.find("ITEM: TIMESTEP\n0\n"), std::string::npos);
+  EXPECT_EQ(text.find("ITEM: TIMESTEP", text.find("ITEM: TIMESTEP") + 1), std::string::npos);
 }
 
 TEST(DemSnapshots, ResumedRunContinuesTheSeriesFileForFile) {
