@@ -4,7 +4,7 @@
 -- and gait), compared.
 --
 --   scincus script scripts/engines_agree.lua [--steps N | --cycles C] [--full] [--scenes FILE]
---       [--set KEY=VALUE]... [--out DIR] [--jobs N]
+--       [--set KEY=VALUE]... [--out DIR] [--jobs 1|2]
 --
 -- --steps N (default 3000): a window of N steps from the start (the bodies
 --   growing into the bed, the robot relaxing): each segment's force along
@@ -40,9 +40,12 @@ local engines = {{label = "dem", set = {["contacts.dem.type"] = "dem"}},
                  {label = "lammps", set = {["contacts.dem.type"] = "lammps_bed"}}}
 local sets = {}
 for k, e in ipairs(engines) do sets[k] = e.set end
--- one at a time: the first pours and caches the bed the second then loads
-local rs = scincus.sweep(scene, sets, {jobs = 1, out = o.out .. "/runs", check = false, quiet = o.quiet,
-                                       series = not cycles})
+-- One at a time by default: the first pours and caches the bed the second
+-- then loads. --jobs 2 runs both at once on a thread each (each pours the
+-- same bed when it is not cached yet).
+local jobs = o.jobs or 1
+local rs = scincus.sweep(scene, sets, {jobs = jobs, threads = jobs > 1 and 1 or nil, out = o.out .. "/runs",
+                                       check = false, quiet = o.quiet, series = not cycles})
 for k, r in ipairs(rs) do
   if r.status ~= "ok" then error(engines[k].label .. " run " .. r.status .. ": " .. tostring(r.error), 0) end
 end
