@@ -60,18 +60,7 @@ int main(int argc, char** argv) {
     cfg.threads = threads;
     cfg.density = bed.density;
     cfg.slip_at_full_radius = true;
-    for (int k = 0; k < 3; ++k) { cfg.container.lo[k] = bed.lo[k]; cfg.container.hi[k] = bed.hi[k]; }
-    cfg.container.lid = true;
-    const double Lx = bed.hi[0] - bed.lo[0], Ly = bed.hi[1] - bed.lo[1];
-    ParticleArrays parts;
-    const ParticleArrays& b = bed.particles;
-    for (int tx = 0; tx < tile_x; ++tx)
-      for (int ty = 0; ty < tile_y; ++ty)
-        for (std::size_t i = 0; i < b.size(); ++i)
-          parts.push(b.x[i] + tx * Lx, b.y[i] + ty * Ly, b.z[i], b.radius[i], b.vx[i], b.vy[i], b.vz[i], b.wx[i],
-                     b.wy[i], b.wz[i]);
-    cfg.container.hi[0] = bed.lo[0] + tile_x * Lx;
-    cfg.container.hi[1] = bed.lo[1] + tile_y * Ly;
+    const ParticleArrays parts = bench::tile_bed(bed, tile_x, tile_y, cfg.container);
     const HertzCoulomb::Params law;
     std::unique_ptr<EngineBase> e;
     if (engine == "dem") {

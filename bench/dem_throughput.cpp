@@ -108,18 +108,8 @@ static int run(int argc, char** argv) {
   bool from_cache = false;
   if (!data.empty()) {
     bench::LammpsBed bed = bench::read_lammps_data(data);
-    for (int k = 0; k < 3; ++k) { cfg.container.lo[k] = bed.lo[k]; cfg.container.hi[k] = bed.hi[k]; }
-    cfg.container.lid = true;
     cfg.density = bed.density;
-    const double Lx = bed.hi[0] - bed.lo[0], Ly = bed.hi[1] - bed.lo[1];
-    const ParticleArrays& b = bed.particles;
-    for (int tx = 0; tx < tile_x; ++tx)
-      for (int ty = 0; ty < tile_y; ++ty)
-        for (std::size_t i = 0; i < b.size(); ++i)
-          parts.push(b.x[i] + tx * Lx, b.y[i] + ty * Ly, b.z[i], b.radius[i], b.vx[i], b.vy[i], b.vz[i], b.wx[i],
-                     b.wy[i], b.wz[i]);
-    cfg.container.hi[0] = bed.lo[0] + tile_x * Lx;
-    cfg.container.hi[1] = bed.lo[1] + tile_y * Ly;
+    parts = bench::tile_bed(bed, tile_x, tile_y, cfg.container);
   } else {
     const double pd = 0.00587;
     BedSpec s;

@@ -70,4 +70,23 @@ inline LammpsBed read_lammps_data(const std::string& path) {
   return bed;
 }
 
+/// The bed repeated nx x ny times side by side in x and y (the copies do
+/// not overlap: each keeps its particles' distance from its walls), with the
+/// container's walls on all six faces around the whole.
+inline scincus::dem::ParticleArrays tile_bed(const LammpsBed& bed, int nx, int ny, scincus::dem::Container& container) {
+  for (int k = 0; k < 3; ++k) { container.lo[k] = bed.lo[k]; container.hi[k] = bed.hi[k]; }
+  container.lid = true;
+  const double Lx = bed.hi[0] - bed.lo[0], Ly = bed.hi[1] - bed.lo[1];
+  scincus::dem::ParticleArrays parts;
+  const scincus::dem::ParticleArrays& b = bed.particles;
+  for (int tx = 0; tx < nx; ++tx)
+    for (int ty = 0; ty < ny; ++ty)
+      for (std::size_t i = 0; i < b.size(); ++i)
+        parts.push(b.x[i] + tx * Lx, b.y[i] + ty * Ly, b.z[i], b.radius[i], b.vx[i], b.vy[i], b.vz[i], b.wx[i],
+                   b.wy[i], b.wz[i]);
+  container.hi[0] = bed.lo[0] + nx * Lx;
+  container.hi[1] = bed.lo[1] + ny * Ly;
+  return parts;
+}
+
 }  // namespace bench
