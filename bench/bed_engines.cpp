@@ -4,7 +4,10 @@
 // strong scaling: threads for dem, MPI processes for LAMMPS.
 //
 //   bed_engines --engine dem|lammps [--data FILE.data] [--tile NX NY] [--steps S]
-//               [--steps-per-run K] [--threads T] [--dt 1e-5] [--skin 4e-4]
+//               [--steps-per-run K] [--threads T] [--dt 1e-5] [--skin 4e-4] [--no-view]
+//
+// --no-view: no view after each run, as in a scene whose sensors do not read
+// the bed (the dem scene side then skips lammps_bed's gather).
 //   mpirun -np 2 bed_engines --engine lammps ...
 //
 // The bed: a LAMMPS sphere data file (the peers' bed1x.data by default path
@@ -30,6 +33,7 @@ using namespace scincus::dem;
 int main(int argc, char** argv) {
   std::string engine = "dem", data;
   int steps = 1000, per_run = 1, threads = 1, tile_x = 1, tile_y = 1;
+  bool view_each_run = true;
   double dt = 1e-5, skin = 4e-4;
   for (int a = 1; a < argc; ++a) {
     const std::string k = argv[a];
@@ -45,6 +49,7 @@ int main(int argc, char** argv) {
     else if (k == "--threads") threads = std::atoi(val().c_str());
     else if (k == "--dt") dt = std::atof(val().c_str());
     else if (k == "--skin") skin = std::atof(val().c_str());
+    else if (k == "--no-view") view_each_run = false;
     else { std::fprintf(stderr, "unknown argument %s\n", k.c_str()); return 2; }
   }
   if (data.empty() || (engine != "dem" && engine != "lammps") || steps < 1 || per_run < 1 || tile_x < 1 || tile_y < 1) {
@@ -82,15 +87,16 @@ int main(int argc, char** argv) {
     while (done < steps) {
       const int k = std::min(per_run, steps - done);
       e->run(k);
-      e->view();  // what the dem scene side reads after every world step
+      if (view_each_run) e->view();  // what the dem scene side reads after every world step for a reader
       done += k;
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const EngineStats st = e->stats();
     if (rank == 0)
       std::printf("{\"engine\": \"%s\", \"processes\": %d, \"threads\": %d, \"particles\": %d, \"steps\": %d, "
-                  "\"steps_per_run\": %d, \"wall_s\": %.4f, \"particle_steps_per_s\": %.4g, \"kinetic_J\": %.8g}\n",
-                  engine.c_str(), processes, threads, e->count(), steps, per_run, wall,
+                  "\"steps_per_run\": %d, \"view_each_run\": %s, \"wall_s\": %.4f, \"particle_steps_per_s\": %.4g, "
+                  "\"kinetic_J\": %.8g}\n",
+                  engine.c_str(), processes, threads, e->count(), steps, per_run, view_each_run ? "true" : "false", wall,
                   static_cast<double>(e->count()) * steps / wall, st.kinetic_J);
     return 0;
   } catch (const std::exception& ex) {

@@ -15,6 +15,7 @@
 #include <cstring>
 #include <deque>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <string_view>
 
@@ -132,6 +133,7 @@ struct World::Impl {
   };
   // std::less<>: looked up by the type name without building a string (sensors ask every sample)
   std::map<std::string, Service, std::less<>> services;
+  std::set<std::string, std::less<>> services_sought;  // every name find_service_named was asked for
   Summary summary;
 
   BodyRecord& body(BodyHandle h) {
@@ -406,8 +408,13 @@ void World::offer_service_named(const char* type_name, void* object, const std::
 }
 
 void* World::find_service_named(const char* type_name) const {
+  impl_->services_sought.emplace(type_name);
   auto it = impl_->services.find(std::string_view(type_name));
   return it == impl_->services.end() ? nullptr : it->second.object;
+}
+
+bool World::service_sought_named(const char* type_name) const {
+  return impl_->services_sought.count(std::string_view(type_name)) > 0;
 }
 
 void World::log(LogLevel level, const std::string& source, const std::string& text) const {

@@ -90,3 +90,28 @@ TEST(World, KinematicBodyMovesAtItsSetVelocityWhateverTheForce) {
 }
 
 }  // namespace
+
+namespace {
+struct CostlyService {
+  static constexpr const char* kServiceName = "test.CostlyService/1";
+  int value = 0;
+};
+struct OtherService {
+  static constexpr const char* kServiceName = "test.OtherService/1";
+};
+}  // namespace
+
+// A provider keeps a costly service current only once someone looked it up
+// (the lammps_bed view): a lookup is recorded whether or not it is offered.
+TEST(World, ServiceSoughtRecordsLookupsOfferedOrNot) {
+  scincus::World world(settings(1e-3));
+  CostlyService s;
+  world.offer_service(&s, "provider");
+  EXPECT_FALSE(world.service_sought<CostlyService>());
+  EXPECT_FALSE(world.service_sought<OtherService>());
+  EXPECT_EQ(world.find_service<OtherService>(), nullptr);
+  EXPECT_TRUE(world.service_sought<OtherService>());
+  EXPECT_FALSE(world.service_sought<CostlyService>());
+  EXPECT_EQ(world.find_service<CostlyService>(), &s);
+  EXPECT_TRUE(world.service_sought<CostlyService>());
+}

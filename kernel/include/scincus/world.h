@@ -111,6 +111,11 @@ class SCINCUS_API World {
   /// The service of type T, or nullptr when no plugin offers one.
   template <class T>
   T* find_service() const { return static_cast<T*>(find_service_named(T::kServiceName)); }
+  /// Whether any plugin has looked the service up (find_service), offered
+  /// or not: a provider whose service costs work each step (a bed gathered
+  /// from other processes) keeps it current only when someone reads it.
+  template <class T>
+  bool service_sought() const { return service_sought_named(T::kServiceName); }
 
   /// A line for the user through the logger (scincus/log.h): "SOURCE: TEXT"
   /// (warnings "SOURCE: warning: TEXT"); Info is silent under --quiet or a
@@ -162,6 +167,7 @@ class SCINCUS_API World {
   void offer_service_named(const char* type_name, void* object, const std::string& owner,
                            std::shared_ptr<void> held = nullptr);
   void* find_service_named(const char* type_name) const;
+  bool service_sought_named(const char* type_name) const;
   std::unique_ptr<Impl> impl_;
 };
 

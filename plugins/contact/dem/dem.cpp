@@ -283,7 +283,7 @@ class Dem : public ContactPlugin {
       world.add_central_force(h, Vec3(loads[k].force[0], loads[k].force[1], loads[k].force[2]));
       world.add_torque(h, Vec3(loads[k].torque[0], loads[k].torque[1], loads[k].torque[2]));
     }
-    update_view();
+    if (!hooks_.view_on_demand || world.service_sought<dem::BedView>()) update_view();
   }
 
   long long particle_count() const override { return engine_ ? engine_->count() : 0; }

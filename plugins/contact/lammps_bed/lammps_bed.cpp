@@ -34,6 +34,7 @@ std::unique_ptr<PluginBase> make_lammps_bed(const ParamSet& p) {
   hooks.engine_name = "lammps " + std::to_string(LammpsEngine::library_version()) + ", " +
                       std::to_string(LammpsEngine::mpi_size()) + " MPI process(es)";
   hooks.checkpoints = false;
+  hooks.view_on_demand = true;
   const std::string slip_key = p.path + ".slip_velocity";
   hooks.make_engine = [q, law, slip_key](World& world, const dem::EngineConfig& config, const ParamSet&) {
     // LAMMPS takes the rolling part of the slip from the full radii: the

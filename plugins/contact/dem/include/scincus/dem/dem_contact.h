@@ -32,6 +32,10 @@ struct DemEngineHooks {
   /// load it from the cache).
   std::function<void()> before_prepare, after_prepare;
   bool checkpoints = true;  // false: a checkpointed run is refused, naming the plugin
+  // The engine's view costs work (lammps_bed: a gather from every process):
+  // the BedView service is refreshed after a step only when some plugin has
+  // looked it up (World::service_sought), not for nothing.
+  bool view_on_demand = false;
   std::string engine_name;  // non-empty: the summary's "dem_engine"
 };
 
