@@ -61,6 +61,14 @@ std::string number(double v) {
 
 constexpr const char* kCouplingFix = "scincus_coupling";
 
+// The study's law as LAMMPS's granular coefficients for a contact of
+// effective radius r_eff and mass m_eff (README: The law in LAMMPS).
+std::string law_coefficients(const HertzCoulomb::Params& L, double r_eff, double m_eff, double mu) {
+  return "hertz " + number(L.k / std::sqrt(r_eff)) + " " + number(L.G_n / (m_eff * std::sqrt(r_eff))) +
+         " damping viscoelastic tangential linear_nohistory " + number(L.gamma_t_coef / L.G_n) + " " + number(mu) +
+         " limit_damping";
+}
+
 }  // namespace
 
 int LammpsEngine::mpi_rank() {
@@ -198,9 +206,6 @@ void LammpsEngine::set_particles(const dem::ParticleArrays& p) {
   // K = k / sqrt(R) and Gam = G_n / (m sqrt(R)) (R, m: the pair's effective
   // radius and mass); friction min(mu F_n, x G_n sqrt(delta) |v_t|) with
   // x = gamma_t_coef / G_n; limit_damping: no attraction (the law's clamp).
-  const HertzCoulomb::Params& L = cfg_.law;
-  const std::string tangential =
-      " damping viscoelastic tangential linear_nohistory " + number(L.gamma_t_coef / L.G_n) + " ";
   command("pair_style granular");
   for (int a = 1; a <= ntypes; ++a)
     for (int b = a; b <= ntypes; ++b) {
@@ -208,9 +213,8 @@ void LammpsEngine::set_particles(const dem::ParticleArrays& p) {
       const double rb = type_radius_.empty() ? 1.0 : type_radius_[b - 1];
       const double ma = dem::sphere_mass(cfg_.engine.density, ra), mb = dem::sphere_mass(cfg_.engine.density, rb);
       const double reff = ra * rb / (ra + rb), meff = ma * mb / (ma + mb);
-      command("pair_coeff " + std::to_string(a) + " " + std::to_string(b) + " hertz " +
-              number(L.k / std::sqrt(reff)) + " " + number(L.G_n / (meff * std::sqrt(reff))) + tangential +
-              number(L.mu_pp) + " limit_damping");
+      command("pair_coeff " + std::to_string(a) + " " + std::to_string(b) + " " +
+              law_coefficients(cfg_.law, reff, meff, cfg_.law.mu_pp));
     }
   command("timestep " + number(cfg_.engine.dt));
   command("neighbor " + number(cfg_.engine.skin) + " bin");
@@ -229,16 +233,12 @@ void LammpsEngine::create_walls() {
   if (has_coupling_fix_) command(std::string("unfix ") + kCouplingFix);
   has_coupling_fix_ = false;
   const dem::Container& c = cfg_.engine.container;
-  const HertzCoulomb::Params& L = cfg_.law;
-  const double mu = cfg_.engine.wall_friction_body ? L.mu_bp : L.mu_pp;
-  const std::string tangential =
-      " damping viscoelastic tangential linear_nohistory " + number(L.gamma_t_coef / L.G_n) + " ";
+  const double mu = cfg_.engine.wall_friction_body ? cfg_.law.mu_bp : cfg_.law.mu_pp;
   for (std::size_t t = 0; t < type_radius_.size(); ++t) {
     const std::string group = "scincus_t" + std::to_string(t + 1);
     command("group " + group + " type " + std::to_string(t + 1));
     const double r = type_radius_[t], m = dem::sphere_mass(cfg_.engine.density, r);
-    const std::string law = " wall/gran granular hertz " + number(L.k / std::sqrt(r)) + " " +
-                            number(L.G_n / (m * std::sqrt(r))) + tangential + number(mu) + " limit_damping ";
+    const std::string law = " wall/gran granular " + law_coefficients(cfg_.law, r, m, mu) + " ";
     auto wall = [&](const std::string& axis, const std::string& lo, const std::string& hi) {
       const std::string id = "scincus_wall_" + axis + std::to_string(t + 1);
       command("fix " + id + " " + group + law + axis + "plane " + lo + " " + hi);
@@ -340,7 +340,8 @@ void LammpsEngine::couple_step(long long step, int nlocal) {
   // The bodies where the dem engine has them in this sub-step: moved
   // kinematically from their pose at the start of run().
   const double t_sub = static_cast<double>(step - run_start_step_ - 1) * dt;
-  std::vector<dem::BodyState> at(bodies_);
+  std::vector<dem::BodyState>& at = bodies_at_step_;  // reused: no allocation per step
+  at = bodies_;
   for (std::size_t b = 0; b < at.size(); ++b) {
     dem::detail::advance_body(at[b], t_sub);
     dem::detail::quat_to_matrix(at[b].q, body_matrix_[b].m);

@@ -90,6 +90,7 @@ class LammpsEngine final : public dem::EngineBase {
     double half[3];  // half extents of its world-axis bounding box
   };
   std::vector<BodyFrame> body_matrix_;
+  std::vector<dem::BodyState> bodies_at_step_;  // the bodies moved to the current sub-step
   bool first_run_ = true, has_coupling_fix_ = false;
   // the last fault seen in couple_step on this process (speed or NaN)
   int fault_ = 0;
