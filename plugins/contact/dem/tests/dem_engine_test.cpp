@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 #include <vector>
 
 #include "dem_test_util.h"
@@ -104,6 +105,55 @@ TEST(DemCollision, WallRestitutionAndDurationMatchRk4) {
     const Measured got = dem_wall(p, v, ref.duration_s / 2000);
     EXPECT_NEAR(got.restitution, ref.restitution, 0.005 * ref.restitution) << "v=" << v;
     EXPECT_NEAR(got.duration_s, ref.duration_s, 0.005 * ref.duration_s) << "v=" << v;
+  }
+}
+
+// The integration tries only the walls within reach of where a particle
+// stood at the last rebuild. A particle that crosses the box (dozens of
+// rebuilds) must meet each of the six walls exactly as one launched next to
+// it does: same restitution, same contact time, to round-off.
+TEST(DemCollision, EveryWallMetFromAfarAsFromNextToIt) {
+  HertzCoulomb::Params p;
+  const double v = 0.5, dt = 1e-6, box = 0.04;
+  EngineConfig c = open_config(dt);
+  for (int k = 0; k < 3; ++k) { c.container.lo[k] = 0; c.container.hi[k] = box; }
+  c.container.floor = c.container.lid = c.container.side_x = c.container.side_y = true;
+  c.skin = 2e-4;  // a rebuild every 0.2 mm of travel
+  for (int slot = 0; slot < 6; ++slot) {
+    const int axis = slot < 2 ? 2 : slot < 4 ? 0 : 1;
+    const double sign = slot % 2 == 0 ? -1.0 : 1.0;  // towards lo or hi
+    const auto launch = [&](double gap_m) {
+      Engine<HertzCoulomb> e(c, p);
+      ParticleArrays a;
+      double x[3] = {0.5 * box, 0.5 * box, 0.5 * box}, u[3] = {0, 0, 0};
+      x[axis] = sign < 0 ? r1 + gap_m : box - r1 - gap_m;
+      u[axis] = sign * v;
+      a.push(x[0], x[1], x[2], r1, u[0], u[1], u[2]);
+      e.set_particles(a);
+      const auto gap = [&] {
+        const double q = axis == 0 ? e.particles().x[0] : axis == 1 ? e.particles().y[0] : e.particles().z[0];
+        return sign < 0 ? q - r1 : box - r1 - q;
+      };
+      const auto speed = [&] {
+        const auto q = e.particles();
+        return axis == 0 ? q.vx[0] : axis == 1 ? q.vy[0] : q.vz[0];
+      };
+      // to the first touch, through the contact, and out
+      int steps = 0;
+      while (gap() > 0 && steps < 10000000) { e.run(1); ++steps; }
+      const long long touched = e.stats().rebuilds;
+      int contact = 0;
+      while (gap() <= 0 && contact < 1000000) { e.run(1); ++contact; }
+      return std::make_tuple(-speed() / (sign * v), contact, touched);
+    };
+    // half the box farther: 40,000 steps more of flight, the same phase on the step grid
+    const auto [e_far, n_far, rebuilds_far] = launch(2e-5 + 40000 * v * dt);
+    const auto [e_near, n_near, rebuilds_near] = launch(2e-5);
+    EXPECT_GT(rebuilds_far, 40) << "slot " << slot;
+    EXPECT_LT(rebuilds_near, 3) << "slot " << slot;
+    EXPECT_GT(e_far, 0.5) << "slot " << slot << ": the particle bounced back";
+    EXPECT_EQ(n_far, n_near) << "slot " << slot;
+    EXPECT_NEAR(e_far, e_near, 1e-7) << "slot " << slot;  // the flight's round-off: 5e-9 here
   }
 }
 

@@ -899,12 +899,11 @@ class Engine final : public EngineBase {
       cellof_.swap(t);
     }
     for (int i = 0; i < n; ++i) { x0_[3 * i] = x_[i]; x0_[3 * i + 1] = y_[i]; x0_[3 * i + 2] = z_[i]; }
-    // the wall springs, carried to the new order, for the walls in reach of x0_
-    if (history_)
-      lay_out_wall_history([&](int k, int slot, int c) {
-        const std::ptrdiff_t e = wall_record(perm[k], slot);
-        return e >= 0 ? wall_xi_[2 * e + c] : 0.0;
-      });
+    // the walls in reach of x0_, with their springs carried to the new order
+    lay_out_wall_history([&](int k, int slot, int c) {
+      const std::ptrdiff_t e = wall_record(perm[k], slot);
+      return e >= 0 ? wall_xi_[2 * e + c] : 0.0;
+    });
 
     // per-thread particle ranges and half lists
     const int T = nthreads_;
@@ -998,29 +997,36 @@ class Engine final : public EngineBase {
     return static_cast<std::ptrdiff_t>(wall_at_[i]) + bit_count(near & (bit - 1));
   }
 
-  // No wall springs (a new particle set).
+  // No wall springs (a new particle set); no wall in reach until the rebuild
+  // that a new set always gets before its first step.
   void clear_wall_history() {
     const std::size_t n = history_ ? n_ : 0;
-    wall_near_.assign(n, 0);
+    wall_near_.assign(n_, 0);
     wall_at_.assign(n, 0);
     std::vector<double>().swap(wall_xi_);
     wall_xi_set_.assign(n, 0);
   }
 
-  // Lays out the wall records afresh for the particles in their memory
-  // order: particle i gets one for each wall that is on and is within reach
-  // of x0_ (closer than r + skin: while the list is in use no particle moves
-  // more than skin/2 from x0_, so no farther wall is touched before the next
-  // rebuild), or where xi_of(i, slot, c) is not +0.0 (kept bit for bit: a
-  // record holds what the per-particle arrays did). Other springs are zero.
-  // Bit `slot` of wall_xi_set_[i]: particle i may hold a wall spring there
+  // Marks afresh, for the particles in their memory order, the walls each
+  // must be tried against until the next rebuild (wall_near_; integrate
+  // visits only those): every wall that is on and within reach of x0_
+  // (closer than r + skin: while the list is in use no particle moves more
+  // than skin/2 from x0_, so no farther wall is touched before the next
+  // rebuild). The walls out of reach would add exactly nothing, so skipping
+  // them keeps every result bit for bit, and most of a bed's particles are
+  // far from every wall.
+  // With history, also every wall where xi_of(i, slot, c) is not +0.0, and
+  // each marked wall gets a record of the spring (kept bit for bit: a record
+  // holds what the per-particle arrays did). Other springs are zero. Bit
+  // `slot` of wall_xi_set_[i]: particle i may hold a wall spring there
   // (clear: its xi is exactly zero). The integration then touches a
   // particle's wall springs only where one is loaded, not every step.
   template <class XiOf>
   void lay_out_wall_history(XiOf&& xi_of) {
-    const int n = history_ ? n_ : 0;
-    std::vector<std::uint8_t> near(n, 0), set(n, 0);
-    std::vector<std::int32_t> at(n, 0);
+    const int n = n_;
+    const int nh = history_ ? n_ : 0;
+    std::vector<std::uint8_t> near(n, 0), set(nh, 0);
+    std::vector<std::int32_t> at(nh, 0);
     const Container& c = cfg_.container;
     const auto kept = [](double v) { return v != 0 || std::signbit(v); };
     std::int32_t records = 0;
@@ -1032,11 +1038,16 @@ class Engine final : public EngineBase {
         const int axis = wall_axis(s);
         const double x0 = x0_[3 * static_cast<std::size_t>(i) + axis];
         const double gap_m = s % 2 == 0 ? x0 - c.lo[axis] : c.hi[axis] - x0;
-        if (gap_m < reach_m || kept(xi_of(i, s, 0)) || kept(xi_of(i, s, 1))) m |= 1u << s;
+        if (gap_m < reach_m || (history_ && (kept(xi_of(i, s, 0)) || kept(xi_of(i, s, 1))))) m |= 1u << s;
       }
       near[i] = static_cast<std::uint8_t>(m);
+      if (!history_) continue;
       at[i] = records;
       records += bit_count(m);
+    }
+    if (!history_) {
+      wall_near_.swap(near);
+      return;
     }
     std::vector<double> xi(2 * static_cast<std::size_t>(records));
     for (int i = 0; i < n; ++i) {
@@ -1661,15 +1672,11 @@ class Engine final : public EngineBase {
         Tq[0] += B.comp(3)[k]; Tq[1] += B.comp(4)[k]; Tq[2] += B.comp(5)[k];
       }
       const double r = r_[i];
-      if (c.floor) wall(i, 2, 1.0, c.lo[2], muw, 0, F, Tq, unrecorded);
-      if (c.lid) wall(i, 2, -1.0, c.hi[2], muw, 1, F, Tq, unrecorded);
-      if (c.side_x) {
-        wall(i, 0, 1.0, c.lo[0], muw, 2, F, Tq, unrecorded);
-        wall(i, 0, -1.0, c.hi[0], muw, 3, F, Tq, unrecorded);
-      }
-      if (c.side_y) {
-        wall(i, 1, 1.0, c.lo[1], muw, 4, F, Tq, unrecorded);
-        wall(i, 1, -1.0, c.hi[1], muw, 5, F, Tq, unrecorded);
+      // the walls in reach, by slot (floor, lid, x lo/hi, y lo/hi)
+      for (unsigned m = wall_near_[i]; m; m &= m - 1) {
+        const int s = __builtin_ctz(m), axis = wall_axis(s);
+        if (s % 2 == 0) wall(i, axis, 1.0, c.lo[axis], muw, s, F, Tq, unrecorded);
+        else wall(i, axis, -1.0, c.hi[axis], muw, s, F, Tq, unrecorded);
       }
       const double mass = rho43pi * r * r * r;
       const double im = 1.0 / mass;
@@ -1723,10 +1730,11 @@ class Engine final : public EngineBase {
   EngineConfig cfg_;
   Params p_;
   bool history_ = false;
+  // Walls in reach (lay_out_wall_history), per particle, memory order:
+  std::vector<std::uint8_t> wall_near_;    // bit slot: integrate tries that wall (and, with history, its record)
   // contact history (empty unless history_)
   // Wall springs: records of the two in-plane components, for the particles
   // within reach of a wall (lay_out_wall_history); per particle, memory order:
-  std::vector<std::uint8_t> wall_near_;    // bit slot: it has a record for that wall
   std::vector<std::int32_t> wall_at_;      // its first record (the others follow, by slot)
   std::vector<double> wall_xi_;            // 2 per record
   std::vector<std::uint8_t> wall_xi_set_;  // bit slot: that spring may be nonzero
