@@ -4,7 +4,7 @@
 -- and gait), compared.
 --
 --   scincus script scripts/engines_agree.lua [--steps N | --cycles C] [--full] [--scenes FILE]
---       [--set KEY=VALUE]... [--out DIR] [--jobs 1|2]
+--       [--set KEY=VALUE]... [--out DIR] [--jobs 1|2 | --processes P]
 --
 -- --steps N (default 3000): a window of N steps from the start (the bodies
 --   growing into the bed, the robot relaxing): each segment's force along
@@ -15,13 +15,18 @@
 --   forward speed, wave efficiency and each joint's torque fundamental on
 --   both engines, their difference, and the cycle-to-cycle standard error
 --   of speed and efficiency (which needs C >= 3).
+-- --processes P: one engine after the other, the dem engine on P threads and
+--   LAMMPS over P MPI processes (`mpirun -np P`, the sweep's ntasks), instead
+--   of both at once on a thread each (--jobs 2), where LAMMPS alone takes
+--   about three times as long as the dem engine.
 -- The bed's contact plugin must be named `dem` in the scene (as in
 -- scenes/*swim*.yaml). Writes <out>/engines_agree.csv.
 local X = require("experiment")
 
 local o = X.parse{name = "engines_agree", values = {},
                   options = {steps = "steps of the window (default 3000)",
-                             cycles = "whole swims of this many cycles instead of a window"}}
+                             cycles = "whole swims of this many cycles instead of a window",
+                             processes = "dem on P threads, then LAMMPS over P MPI processes"}}
 local spec = X.scenes(o, {{label = "subsurface", file = X.scene_file("subsurface_swim", o.full)}})[1]
 local scene = X.load(spec.file, o)
 local cycles = o.extra.cycles and math.tointeger(tonumber(o.extra.cycles))
@@ -44,8 +49,27 @@ for k, e in ipairs(engines) do sets[k] = e.set end
 -- then loads. --jobs 2 runs both at once on a thread each (each pours the
 -- same bed when it is not cached yet).
 local jobs = o.jobs or 1
-local rs = scincus.sweep(scene, sets, {jobs = jobs, threads = jobs > 1 and 1 or nil, out = o.out .. "/runs",
-                                       check = false, quiet = o.quiet, series = not cycles})
+local processes = o.extra.processes and math.tointeger(tonumber(o.extra.processes))
+if o.extra.processes and (not processes or processes < 1) then error("--processes needs a positive integer", 0) end
+if processes and o.jobs and o.jobs > 1 then error("--processes runs the engines one after the other: leave out --jobs", 0) end
+local rs
+if processes then
+  -- the dem run first: it pours and caches the bed that LAMMPS then loads
+  local common = {jobs = 1, threads = processes, check = false, quiet = o.quiet, series = not cycles}
+  local function with(t, extra)
+    local c = {}
+    for k, v in pairs(t) do c[k] = v end
+    for k, v in pairs(extra) do c[k] = v end
+    return c
+  end
+  local d = scincus.sweep(scene, {sets[1]}, with(common, {out = o.out .. "/runs/dem"}))
+  local l = scincus.sweep(scene, {sets[2]}, with(common, {out = o.out .. "/runs/lammps", threads = 1,
+                                                          ntasks = processes}))
+  rs = {d[1], l[1]}
+else
+  rs = scincus.sweep(scene, sets, {jobs = jobs, threads = jobs > 1 and 1 or nil, out = o.out .. "/runs",
+                                   check = false, quiet = o.quiet, series = not cycles})
+end
 for k, r in ipairs(rs) do
   if r.status ~= "ok" then error(engines[k].label .. " run " .. r.status .. ": " .. tostring(r.error), 0) end
 end

@@ -55,7 +55,8 @@ pid_t spawn_run(lua_State* L, const std::vector<std::string>& argv, const std::s
   posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = -1;
-  int rc = posix_spawn(&pid, argv[0].c_str(), &fa, nullptr, cargv.data(), environ);
+  // spawnp: `mpirun` (ntasks > 1) is found on PATH; the scincus path is absolute
+  int rc = posix_spawnp(&pid, argv[0].c_str(), &fa, nullptr, cargv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) raise(L, 1, "sweep: cannot start " + argv[0] + ": " + std::strerror(rc));
   register_child(pid);
@@ -138,6 +139,12 @@ int l_sweep(lua_State* L) {
   if (jobs < 1) raise(L, 2, "sweep: jobs must be at least 1");
   std::string out = opt_string(L, 3, "out", "");
   int threads = static_cast<int>(opt_int(L, 3, "threads", 0));
+  // ntasks: each run over this many MPI processes (`mpirun -np N`), for a bed
+  // spread over them (contact/lammps_bed); the Slurm backend reads it itself
+  const long long ntasks = backend == "local" ? opt_int(L, 3, "ntasks", 1) : 1;
+  if (ntasks < 1 || ntasks > 65536)
+    raise(L, 2, "sweep: option 'ntasks': a count of MPI processes per run from 1 to 65536 expected, got " +
+                    std::to_string(ntasks));
   bool check = opt_bool(L, 3, "check", true);
   bool want_series = opt_bool(L, 3, "series", true);
   bool quiet = opt_bool(L, 3, "quiet", ctx.options.quiet);
@@ -207,6 +214,10 @@ int l_sweep(lua_State* L) {
   lua_createtable(L, n, 0);
   int results = lua_gettop(L);
 
+  if (in_process && ntasks > 1)
+    raise(L, 2, lua_plugin ? "sweep: option 'ntasks': the scene uses a plugin written in Lua, which runs only in this "
+                             "process, not under mpirun"
+                           : "sweep: option 'ntasks' does not go with in_process = true");
   if (in_process) {
     // Lua plugins live in this script's Lua state: one run after another, here.
     if (lua_plugin && jobs_given && jobs > 1 && !quiet)
@@ -238,7 +249,8 @@ int l_sweep(lua_State* L) {
     }
   } else {
     if (ctx.executable.empty()) raise(L, 1, "sweep: cannot find the scincus executable");
-    int per_child = threads > 0 ? threads : std::max(1, cores() / std::min(jobs, std::max(n, 1)));
+    const int procs = static_cast<int>(ntasks);
+    int per_child = threads > 0 ? threads : std::max(1, cores() / (std::min(jobs, std::max(n, 1)) * procs));
     std::vector<Child> children(static_cast<size_t>(n));
     std::vector<size_t> running;
     int next = 0, done = 0, failed = 0;
@@ -253,7 +265,9 @@ int l_sweep(lua_State* L) {
         remove_tree(c.dir);
         std::error_code ec;
         fs::create_directories(c.dir, ec);
-        std::vector<std::string> argv = {ctx.executable, "run", box.path};
+        std::vector<std::string> argv;
+        if (procs > 1) argv = {"mpirun", "-np", std::to_string(procs)};
+        argv.insert(argv.end(), {ctx.executable, "run", box.path});
         for (const auto& p : ctx.options.plugin_path) {
           argv.push_back("--plugin-path");
           argv.push_back(p);

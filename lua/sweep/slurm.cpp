@@ -48,7 +48,7 @@ namespace lua {
 
 const std::vector<std::string> kSlurmOnlyOptions = {"cores", "memory", "time", "partition", "sbatch_args",
                                                     "wait", "poll_s", "checkpoint_every", "prepare", "job_name",
-                                                    "ntasks", "nodes", "mpi"};
+                                                    "nodes", "mpi"};
 
 namespace {
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "test_util.h"
 
@@ -191,6 +192,39 @@ TEST_F(LammpsBed, MpirunWithoutAMultiProcessPluginIsRefused) {
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("MPI processes were started"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("lammps_bed"), std::string::npos) << r.output;
+}
+
+// A local sweep's ntasks starts each run under `mpirun -np N`: the run spans
+// both processes (its summary says so) and gives the one-process drag to
+// round-off.
+TEST_F(LammpsBed, LocalSweepRunsEachRunOverTwoProcesses) {
+  write_text(dir_ + "/ntasks.lua", R"LUA(
+local s = scincus.load(scincus.args[1])
+s:set("contacts.bed.type", "lammps_bed")
+s:set("contacts.bed.slip_velocity", "full_radius")
+s:set("travel_m", 0.0005)
+local a = scincus.sweep(s, {{speed_m_s = 0.1}}, {out = "sweep_two", ntasks = 2, threads = 1, quiet = true})
+local b = scincus.sweep(s, {{speed_m_s = 0.1}}, {out = "sweep_one", threads = 1, quiet = true})
+print("ENGINES", a[1].summary.dem_engine, "|", b[1].summary.dem_engine)
+print("DRAG", string.format("%.17g %.17g", a[1].summary.drag_along_N, b[1].summary.drag_along_N))
+local ok, why = pcall(scincus.sweep, s, {{speed_m_s = 0.1}}, {ntasks = 0})
+print("ZERO", ok, why)
+)LUA");
+  const CommandResult r =
+      run_command("cd '" + dir_ + "' && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+                  "OMPI_MCA_rmaps_base_oversubscribe=1 '" + SCINCUS_EXE + "' script ntasks.lua '" + kScene + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("2 MPI process(es)\t|\tlammps"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 MPI process(es)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("option 'ntasks': a count of MPI processes per run from 1 to 65536 expected, got 0"),
+            std::string::npos)
+      << r.output;
+  const auto line = r.output.find("DRAG\t");
+  ASSERT_NE(line, std::string::npos) << r.output;
+  double two = 0, one = 0;
+  ASSERT_EQ(std::sscanf(r.output.c_str() + line + 5, "%lf %lf", &two, &one), 2) << r.output;
+  EXPECT_GT(std::fabs(one), 0.1);
+  EXPECT_NEAR(two, one, 1e-9 * std::fabs(one));
 }
 
 }  // namespace
