@@ -836,7 +836,7 @@ std::vector<ParamDecl> dem_param_decls() {
       int_param("substeps", 1, "DEM steps per world step (bodies move kinematically within)").range(1, 100000),
       real_param("expected_speed_m_s", 0.5, "m/s",
                  "largest relative speed expected at a contact (time-step check)").above(0),
-      real_param("steps_per_contact", 50, "1", "time-step check: steps per shortest contact duration").above(1),
+      real_param("steps_per_contact", 32, "1", "time-step check: steps per shortest contact duration").above(1),
       real_param("max_particle_speed_m_s", 20, "m/s", "a faster particle stops the run (impossible energy)").above(0),
       int_param("particles_per_thread", 4000,
                 "fewest particles per OpenMP thread: smaller beds run on fewer threads than asked (a parallel "

@@ -117,12 +117,12 @@ TEST(DemScenes, CollisionWallAgainstRk4AtSeveralSpeeds) {
 
 TEST(DemScenes, TooCoarseTimeStepIsRefusedWithTheLargestSafeStep) {
   const std::string dir = temp_dir("dt");
-  // 3 m/s head-on: t_c = 3.86e-4 s for the small pair (5.81/5.93 mm), /50 = 7.7e-6 s
+  // 3 m/s head-on: t_c = 3.86e-4 s for the small pair (5.81/5.93 mm), /32 = 1.2e-5 s
   const CliRun r = run(scene("collision_pair.yaml"), "--set speed_m_s=3 --set world.dt_s=2e-5", dir, dir + "/cache");
   EXPECT_EQ(r.rc, 2) << r.out;
   EXPECT_NE(r.out.find("world.dt_s"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("largest safe step"), std::string::npos) << r.out;
-  // the message's step is 1/50 of the undamped contact duration of the
+  // the message's step is 1/32 of the undamped contact duration of the
   // smallest pair (the plugin's bound uses the smallest radius twice: two
   // 5.81 mm spheres), checked against an RK4 integration of m x'' = -k x^1.5
   // rather than the law's own closed form
@@ -133,7 +133,7 @@ TEST(DemScenes, TooCoarseTimeStepIsRefusedWithTheLargestSafeStep) {
   const double mm = demtest::mass(0.00581 / 2) / 2;
   const double tc = demtest::rk4_head_on([&](double x, double) { return law.k * std::pow(x, 1.5); }, mm, 3.0, 1e-8)
                         .duration_s;
-  EXPECT_NEAR(safe, tc / 50, 2e-3 * safe);
+  EXPECT_NEAR(safe, tc / 32, 2e-3 * safe);
   // the same scene at a fine enough step runs
   EXPECT_EQ(run(scene("collision_pair.yaml"), "--set speed_m_s=3 --set world.dt_s=5e-6", dir, dir + "/cache").rc, 0);
 }
