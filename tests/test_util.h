@@ -73,6 +73,13 @@ inline CommandResult run_scincus(const std::string& args) {
   return run_command(std::string(SCINCUS_EXE) + " " + args);
 }
 
+// The two numbers printed after `tag` in `text` ("DRAG\t1.05 1.05"): false
+// when the tag or either number is missing.
+inline bool two_numbers_after(const std::string& text, const std::string& tag, double& a, double& b) {
+  const auto at = text.find(tag);
+  return at != std::string::npos && std::sscanf(text.c_str() + at + tag.size(), "%lf %lf", &a, &b) == 2;
+}
+
 inline std::string source_path(const std::string& relative) { return std::string(SCINCUS_SOURCE_DIR) + "/" + relative; }
 
 /// Header line of a CSV file.

@@ -386,10 +386,8 @@ print("DRAG", string.format("%.17g %.17g", a[1].summary.drag_along_N, b[1].summa
   const std::string script = read_text(dir_ + "/slurm/slurm/sweep.sbatch");
   EXPECT_NE(script.find("#SBATCH --ntasks=2"), std::string::npos) << script;
   EXPECT_NE(script.find("srun --mpi=pmix --ntasks=2 \"$scincus\" run"), std::string::npos) << script;
-  const auto line = r.output.find("DRAG\t");
-  ASSERT_NE(line, std::string::npos) << r.output;
   double two = 0, one = 0;
-  ASSERT_EQ(std::sscanf(r.output.c_str() + line + 5, "%lf %lf", &two, &one), 2) << r.output;
+  ASSERT_TRUE(two_numbers_after(r.output, "DRAG\t", two, one)) << r.output;
   EXPECT_GT(std::fabs(one), 0.1);
   EXPECT_NEAR(two, one, 1e-9 * std::fabs(one));
 }

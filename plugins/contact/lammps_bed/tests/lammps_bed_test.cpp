@@ -219,10 +219,8 @@ print("ZERO", ok, why)
   EXPECT_NE(r.output.find("option 'ntasks': a count of MPI processes per run from 1 to 65536 expected, got 0"),
             std::string::npos)
       << r.output;
-  const auto line = r.output.find("DRAG\t");
-  ASSERT_NE(line, std::string::npos) << r.output;
   double two = 0, one = 0;
-  ASSERT_EQ(std::sscanf(r.output.c_str() + line + 5, "%lf %lf", &two, &one), 2) << r.output;
+  ASSERT_TRUE(two_numbers_after(r.output, "DRAG\t", two, one)) << r.output;
   EXPECT_GT(std::fabs(one), 0.1);
   EXPECT_NEAR(two, one, 1e-9 * std::fabs(one));
 }
