@@ -55,16 +55,10 @@ if processes and o.jobs and o.jobs > 1 then error("--processes runs the engines 
 local rs
 if processes then
   -- the dem run first: it pours and caches the bed that LAMMPS then loads
-  local common = {jobs = 1, threads = processes, check = false, quiet = o.quiet, series = not cycles}
-  local function with(t, extra)
-    local c = {}
-    for k, v in pairs(t) do c[k] = v end
-    for k, v in pairs(extra) do c[k] = v end
-    return c
-  end
-  local d = scincus.sweep(scene, {sets[1]}, with(common, {out = o.out .. "/runs/dem"}))
-  local l = scincus.sweep(scene, {sets[2]}, with(common, {out = o.out .. "/runs/lammps", threads = 1,
-                                                          ntasks = processes}))
+  local d = scincus.sweep(scene, {sets[1]}, {threads = processes, out = o.out .. "/runs/dem", check = false,
+                                             quiet = o.quiet, series = not cycles})
+  local l = scincus.sweep(scene, {sets[2]}, {threads = 1, ntasks = processes, out = o.out .. "/runs/lammps",
+                                             check = false, quiet = o.quiet, series = not cycles})
   rs = {d[1], l[1]}
 else
   rs = scincus.sweep(scene, sets, {jobs = jobs, threads = jobs > 1 and 1 or nil, out = o.out .. "/runs",
