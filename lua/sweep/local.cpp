@@ -141,10 +141,7 @@ int l_sweep(lua_State* L) {
   int threads = static_cast<int>(opt_int(L, 3, "threads", 0));
   // ntasks: each run over this many MPI processes (`mpirun -np N`), for a bed
   // spread over them (contact/lammps_bed); the Slurm backend reads it itself
-  const long long ntasks = backend == "local" ? opt_int(L, 3, "ntasks", 1) : 1;
-  if (ntasks < 1 || ntasks > 65536)
-    raise(L, 2, "sweep: option 'ntasks': a count of MPI processes per run from 1 to 65536 expected, got " +
-                    std::to_string(ntasks));
+  const int ntasks = backend == "local" ? opt_ntasks(L, 3) : 1;
   bool check = opt_bool(L, 3, "check", true);
   bool want_series = opt_bool(L, 3, "series", true);
   bool quiet = opt_bool(L, 3, "quiet", ctx.options.quiet);
@@ -249,7 +246,7 @@ int l_sweep(lua_State* L) {
     }
   } else {
     if (ctx.executable.empty()) raise(L, 1, "sweep: cannot find the scincus executable");
-    const int procs = static_cast<int>(ntasks);
+    const int procs = ntasks;
     int per_child = threads > 0 ? threads : std::max(1, cores() / (std::min(jobs, std::max(n, 1)) * procs));
     std::vector<Child> children(static_cast<size_t>(n));
     std::vector<size_t> running;

@@ -50,6 +50,14 @@ const std::vector<std::string> kSlurmOnlyOptions = {"cores", "memory", "time", "
                                                     "wait", "poll_s", "checkpoint_every", "prepare", "job_name",
                                                     "nodes", "mpi"};
 
+int opt_ntasks(lua_State* L, int t) {
+  const long long ntasks = opt_int(L, t, "ntasks", 1);
+  if (ntasks < 1 || ntasks > 65536)
+    raise(L, 2, "sweep: option 'ntasks': a count of MPI processes per run from 1 to 65536 expected, got " +
+                    std::to_string(ntasks));
+  return static_cast<int>(ntasks);
+}
+
 namespace {
 
 // ---------------------------------------------------------------- options
@@ -118,10 +126,8 @@ SlurmOptions parse_options(lua_State* L, const SweepPlan& plan, const std::strin
   if (plan.threads < 0) raise(L, 2, "sweep: option 'threads': a count of at least 1 expected");
   o.threads = plan.threads > 0 ? plan.threads : o.cores;
 
-  const long long ntasks = opt_int(L, t, "ntasks", 1);
-  if (ntasks < 1 || ntasks > 65536)
-    bad_option(L, "ntasks", "a count of MPI processes per run from 1 to 65536 expected, got " + std::to_string(ntasks));
-  o.ntasks = static_cast<int>(ntasks);
+  o.ntasks = opt_ntasks(L, t);
+  const long long ntasks = o.ntasks;
   const long long nodes = opt_int(L, t, "nodes", 0);
   if (nodes < 0 || nodes > ntasks)
     bad_option(L, "nodes", "a node count from 1 to ntasks (" + std::to_string(ntasks) + ") expected, got " +
