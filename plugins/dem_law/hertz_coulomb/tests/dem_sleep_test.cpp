@@ -169,6 +169,22 @@ TEST(DemSleep, SameThreadsBitIdenticalAndResumeBitIdentical) {
   for (int k = 0; k < 3; ++k) EXPECT_EQ(a.engine.body_loads()[0].force[k], c.engine.body_loads()[0].force[k]);
 }
 
+TEST(DemSleep, TwoThreadsShareTheAwakeWorkAndAgreeWithOne) {
+  // The ploughed end is awake, the far end asleep: split by particle count,
+  // the thread holding the ploughed end would hold most of the pairs.
+  Plough one(1, 5e-3), two(2, 5e-3);
+  const double f1 = one.run(4000), f2 = two.run(4000);
+  const double asleep = static_cast<double>(two.engine.stats().asleep) / two.engine.particles().size();
+  ASSERT_GT(asleep, 0.2) << "a bed partly asleep";
+  const double share = two.engine.stats().busiest_thread_pair_share;
+  std::printf("asleep %.0f%%, busiest thread's share of the pairs %.3f\n", 100 * asleep, share);
+  // Split by particle count the busiest thread held 0.61 of the pairs here.
+  EXPECT_LT(share, 0.56) << "each thread takes about half of the pair forces";
+  // The split changes only which thread adds which pair: round-off.
+  EXPECT_NEAR(f2, f1, 1e-6 * std::fabs(f1));
+  EXPECT_EQ(one.engine.stats().asleep, two.engine.stats().asleep);
+}
+
 TEST(DemSleep, TangentialHistoryRefusesSleep) {
   EngineConfig c;
   c.container = long_bed().container;

@@ -640,7 +640,12 @@ class Engine final : public EngineBase {
     s.integration_wall_s = wall_integrate_s_;
     for (int i = 0; i < n_; ++i) s.asleep += asleep_[i];
     s.asleep_fraction_mean = sleep_check_count_ > 0 ? asleep_fraction_sum_ / sleep_check_count_ : 0.0;
-    for (const auto& l : lists_) s.pairs += static_cast<long long>(l.i.size());
+    long long busiest = 0;
+    for (const auto& l : lists_) {
+      s.pairs += static_cast<long long>(l.i.size());
+      busiest = std::max(busiest, static_cast<long long>(l.i.size()));
+    }
+    s.busiest_thread_pair_share = s.pairs > 0 ? static_cast<double>(busiest) / s.pairs : 0.0;
     double msum = 0;
     for (int i = 0; i < n_; ++i) {
       const double m = sphere_mass(cfg_.density, r_[i]);
@@ -695,7 +700,7 @@ class Engine final : public EngineBase {
       b += v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type);
     };
     for (const auto* a : {&x_, &y_, &z_, &r_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &x0_}) add(*a);
-    add(id_); add(cellof_); add(cell_start_);
+    add(id_); add(cellof_); add(cell_start_); add(cell_awake_);
     add(lists_);
     for (const auto& l : lists_) { add(l.i); add(l.j); add(l.hx); add(l.hy); add(l.hz); }
     add(wall_near_); add(wall_at_); add(wall_xi_); add(wall_xi_set_);
@@ -909,13 +914,12 @@ class Engine final : public EngineBase {
     const int T = nthreads_;
     lists_.resize(T);
     bufs_.resize(T);
-    range_.assign(T + 1, 0);
-    for (int t = 0; t <= T; ++t) range_[t] = static_cast<int>((static_cast<long long>(n) * t) / T);
+    split_ranges_by_work();
+    mark_awake_cells(ncell);
 #pragma omp parallel num_threads(T)
     {
       const int t = omp_get_thread_num();
       build_pairs(t);
-      if (sleeping()) drop_sleeping_pairs(t);
       // the list is held until the next rebuild: no spare capacity from its growth
       lists_[t].i.shrink_to_fit();
       lists_[t].j.shrink_to_fit();
@@ -923,6 +927,7 @@ class Engine final : public EngineBase {
     }
     if (history_) release_pair_carry();
     std::vector<std::int32_t>().swap(cellof_);
+    std::vector<std::uint8_t>().swap(cell_awake_);
     for (int t = 0; t < T; ++t) {
       ForceBuffer& b = bufs_[t];
       b.lo = range_[t];
@@ -930,14 +935,51 @@ class Engine final : public EngineBase {
       for (auto j : lists_[t].j) hi = std::max(hi, j + 1);
       b.hi = hi;
       // Exactly sized (it is held until the next rebuild): resize's growth
-      // would double it for a reach grown by a particle. Its contents need not
-      // survive: pair_forces clears it every step.
+      // would double it for a reach grown by a particle. Zero here; after
+      // that the integration zeroes what it reads (see integrate).
       const std::size_t need = 6 * static_cast<std::size_t>(hi - b.lo);
       if (b.f.size() != need || b.f.capacity() != need) std::vector<double>(need).swap(b.f);
+      else std::fill(b.f.begin(), b.f.end(), 0.0);
     }
     for (int k = 0; k < n; ++k)
       if (perm[k] != k) return false;
     return true;
+  }
+
+  // With sleep: whether each cell holds an awake particle (build_pairs).
+  void mark_awake_cells(long long ncell) {
+    if (!sleeping()) return;
+    cell_awake_.assign(ncell, 0);
+    for (int i = 0; i < n_; ++i)
+      if (!asleep_[i]) cell_awake_[cellof_[i]] = 1;
+  }
+
+  // Per-thread particle ranges, contiguous in memory (cell) order, with equal
+  // shares of a step's work. Without sleep every particle costs about the
+  // same: equal counts. With sleep the work sits where the bed is awake (by
+  // the robot, at one end of the x-sorted order), so a split by count left one
+  // thread all the awake beads and the other waiting at the barrier; an
+  // asleep bead costs a skipped integration and its pairs with awake
+  // neighbours only. The weights are the ratio of those costs, measured on
+  // the reduced swim (pair forces plus integration of an awake bead ~80 ns,
+  // an asleep one ~2 ns): the split need not be exact, only deterministic.
+  void split_ranges_by_work() {
+    const int T = nthreads_, n = n_;
+    range_.assign(T + 1, 0);
+    if (!sleeping() || T == 1) {
+      for (int t = 0; t <= T; ++t) range_[t] = static_cast<int>((static_cast<long long>(n) * t) / T);
+      return;
+    }
+    constexpr long long kAwakeWeight = 40, kAsleepWeight = 1;
+    long long total = 0;
+    for (int i = 0; i < n; ++i) total += asleep_[i] ? kAsleepWeight : kAwakeWeight;
+    long long done = 0;
+    int t = 1;
+    for (int i = 0; i < n && t < T; ++i) {
+      done += asleep_[i] ? kAsleepWeight : kAwakeWeight;
+      while (t < T && done * T >= total * t) range_[t++] = i + 1;
+    }
+    for (; t <= T; ++t) range_[t] = n;
   }
 
   // The list in use was built when the particles stood at x0_, already
@@ -1214,19 +1256,6 @@ class Engine final : public EngineBase {
 
   bool sleeping() const { return sleep_.speed_m_s > 0; }
 
-  // Pairs of two sleepers feel nothing (neither moves): out of the list.
-  void drop_sleeping_pairs(int t) {
-    PairList& L = lists_[t];
-    std::size_t kept = 0;
-    for (std::size_t k = 0; k < L.i.size(); ++k) {
-      if (asleep_[L.i[k]] && asleep_[L.j[k]]) continue;
-      L.i[kept] = L.i[k];
-      L.j[kept] = L.j[k];
-      ++kept;
-    }
-    L.i.resize(kept);
-    L.j.resize(kept);
-  }
 
   // Before a rebuild (SleepConfig): wakes and sleeps, from the state now and
   // the list in use (it holds every touching pair: no particle has moved half
@@ -1294,12 +1323,17 @@ class Engine final : public EngineBase {
     const int a = range_[t], b = range_[t + 1];
     const double skin = cfg_.skin;
     const int n0 = gnc_[gax_[0]], n1 = gnc_[gax_[1]], n2 = gnc_[gax_[2]];
+    // Two sleepers feel nothing (neither moves): their pair is not listed, and
+    // a sleeper skips the cells where everything sleeps.
+    const std::uint8_t* asleep = sleeping() ? asleep_.data() : nullptr;
     for (int i = a; i < b; ++i) {
       const int c = cellof_[i];
       const int c2 = c % n2, c1 = (c / n2) % n1, c0 = c / (n2 * n1);
       const double xi = x_[i], yi = y_[i], zi = z_[i], ri = r_[i] + skin;
+      const bool i_asleep = asleep && asleep[i];
       auto scan = [&](int jb, int je) {
         for (int j = jb; j < je; ++j) {
+          if (i_asleep && asleep[j]) continue;
           const double dx = xi - x_[j], dy = yi - y_[j], dz = zi - z_[j];
           const double rc = ri + r_[j];
           if (dx * dx + dy * dy + dz * dz < rc * rc) {
@@ -1309,7 +1343,7 @@ class Engine final : public EngineBase {
         }
       };
       // same cell, j > i
-      scan(i + 1, cell_start_[c + 1]);
+      if (!i_asleep || cell_awake_[c]) scan(i + 1, cell_start_[c + 1]);
       // 13 forward neighbour cells in lexicographic (d0, d1, d2) order
       for (int d0 = 0; d0 <= 1; ++d0) {
         const int e0 = c0 + d0;
@@ -1321,6 +1355,7 @@ class Engine final : public EngineBase {
             const int e2 = c2 + d2;
             if (e2 < 0 || e2 >= n2) continue;
             const int cc = (e0 * n1 + e1) * n2 + e2;
+            if (i_asleep && !cell_awake_[cc]) continue;
             scan(cell_start_[cc], cell_start_[cc + 1]);
           }
         }
@@ -1331,8 +1366,7 @@ class Engine final : public EngineBase {
   // ---- forces -----------------------------------------------------------
   template <bool kHistory>
   void pair_forces(int t) {
-    ForceBuffer& B = bufs_[t];
-    std::fill(B.f.begin(), B.f.end(), 0.0);
+    ForceBuffer& B = bufs_[t];  // zero: see integrate
     const PairList& L = lists_[t];
     const int np = static_cast<int>(L.i.size());
     const int lo = B.lo;
@@ -1661,6 +1695,13 @@ class Engine final : public EngineBase {
     int first_bad = -1;
     bool unrecorded = false;
     const std::uint8_t* asleep = sleeping() ? asleep_.data() : nullptr;
+    // Each particle's entries in the force buffers are zeroed as they are
+    // read, ready for the next step, instead of clearing the buffers before
+    // each step: a bed mostly asleep then costs nothing for its sleepers,
+    // whose entries are never read (what pairs with awake neighbours add to
+    // them is dropped when the next rebuild zeroes the buffers, before
+    // anyone wakes). Every entry of every buffer is some particle's, read by
+    // the thread that owns it.
     for (int i = a; i < b; ++i) {
       if (asleep && asleep[i]) continue;  // held where it fell asleep, at rest
       double F[3] = {0, 0, 0}, Tq[3] = {0, 0, 0};
@@ -1668,8 +1709,11 @@ class Engine final : public EngineBase {
         ForceBuffer& B = bufs_[s];
         if (i < B.lo || i >= B.hi) continue;
         const int k = i - B.lo;
-        F[0] += B.comp(0)[k]; F[1] += B.comp(1)[k]; F[2] += B.comp(2)[k];
-        Tq[0] += B.comp(3)[k]; Tq[1] += B.comp(4)[k]; Tq[2] += B.comp(5)[k];
+        double* f = B.comp(0) + k;
+        const std::size_t stride = static_cast<std::size_t>(B.hi - B.lo);
+        F[0] += f[0]; F[1] += f[stride]; F[2] += f[2 * stride];
+        Tq[0] += f[3 * stride]; Tq[1] += f[4 * stride]; Tq[2] += f[5 * stride];
+        for (int c = 0; c < 6; ++c) f[c * stride] = 0.0;
       }
       const double r = r_[i];
       // the walls in reach, by slot (floor, lid, x lo/hi, y lo/hi)
@@ -1764,6 +1808,7 @@ class Engine final : public EngineBase {
   std::vector<double> x0_;
   std::vector<std::int32_t> cellof_;  // during a rebuild only
   std::vector<std::int32_t> cell_start_;
+  std::vector<std::uint8_t> cell_awake_;  // during a rebuild with sleep only
   double glo_[3] = {0, 0, 0}, ginv_ = 1;
   int gnc_[3] = {1, 1, 1}, gax_[3] = {0, 1, 2};
   std::vector<PairList> lists_;

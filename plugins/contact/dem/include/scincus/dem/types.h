@@ -150,6 +150,9 @@ struct EngineStats {
   double integration_wall_s = 0;
   long long asleep = 0;                // particles asleep now (SleepConfig)
   double asleep_fraction_mean = 0;     // mean over the sleep checks so far (0 without)
+  // Largest share of the neighbour list's pairs that one thread holds (its
+  // share of the pair-force work; 1/threads when balanced).
+  double busiest_thread_pair_share = 0;
 };
 
 /// The bed as other plugins see it: World::find_service<dem::BedView>().
