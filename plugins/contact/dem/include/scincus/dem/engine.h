@@ -960,9 +960,10 @@ class Engine final : public EngineBase {
   // the robot, at one end of the x-sorted order), so a split by count left one
   // thread all the awake beads and the other waiting at the barrier; an
   // asleep bead costs a skipped integration and its pairs with awake
-  // neighbours only. The weights are the ratio of those costs, measured on
-  // the reduced swim (pair forces plus integration of an awake bead ~80 ns,
-  // an asleep one ~2 ns): the split need not be exact, only deterministic.
+  // neighbours only. The weights are about the ratio of those costs, from
+  // the one-thread profile of the peers' bed (an awake bead: ~4 pairs at
+  // ~16 ns and its integration at ~18 ns; a sleeper: ~2 ns). The split need
+  // not be exact, only deterministic.
   void split_ranges_by_work() {
     const int T = nthreads_, n = n_;
     range_.assign(T + 1, 0);
@@ -1256,10 +1257,11 @@ class Engine final : public EngineBase {
 
   bool sleeping() const { return sleep_.speed_m_s > 0; }
 
-
   // Before a rebuild (SleepConfig): wakes and sleeps, from the state now and
-  // the list in use (it holds every touching pair: no particle has moved half
-  // a skin since it was built). Deterministic and independent of threads.
+  // the list in use (it holds every touching pair with an awake bead in it:
+  // no particle has moved half a skin since it was built; two sleepers'
+  // pairs are not listed and not needed here). Deterministic and independent
+  // of threads.
   void update_sleep() {
     const int n = n_;
     const double vs2 = sleep_.speed_m_s * sleep_.speed_m_s;
