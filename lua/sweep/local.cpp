@@ -246,8 +246,7 @@ int l_sweep(lua_State* L) {
     }
   } else {
     if (ctx.executable.empty()) raise(L, 1, "sweep: cannot find the scincus executable");
-    const int procs = ntasks;
-    int per_child = threads > 0 ? threads : std::max(1, cores() / (std::min(jobs, std::max(n, 1)) * procs));
+    int per_child = threads > 0 ? threads : std::max(1, cores() / (std::min(jobs, std::max(n, 1)) * ntasks));
     std::vector<Child> children(static_cast<size_t>(n));
     std::vector<size_t> running;
     int next = 0, done = 0, failed = 0;
@@ -263,7 +262,7 @@ int l_sweep(lua_State* L) {
         std::error_code ec;
         fs::create_directories(c.dir, ec);
         std::vector<std::string> argv;
-        if (procs > 1) argv = {"mpirun", "-np", std::to_string(procs)};
+        if (ntasks > 1) argv = {"mpirun", "-np", std::to_string(ntasks)};
         argv.insert(argv.end(), {ctx.executable, "run", box.path});
         for (const auto& p : ctx.options.plugin_path) {
           argv.push_back("--plugin-path");

@@ -127,10 +127,9 @@ SlurmOptions parse_options(lua_State* L, const SweepPlan& plan, const std::strin
   o.threads = plan.threads > 0 ? plan.threads : o.cores;
 
   o.ntasks = opt_ntasks(L, t);
-  const long long ntasks = o.ntasks;
   const long long nodes = opt_int(L, t, "nodes", 0);
-  if (nodes < 0 || nodes > ntasks)
-    bad_option(L, "nodes", "a node count from 1 to ntasks (" + std::to_string(ntasks) + ") expected, got " +
+  if (nodes < 0 || nodes > o.ntasks)
+    bad_option(L, "nodes", "a node count from 1 to ntasks (" + std::to_string(o.ntasks) + ") expected, got " +
                                std::to_string(nodes));
   o.nodes = static_cast<int>(nodes);
   o.mpi = opt_string(L, t, "mpi", "pmix");

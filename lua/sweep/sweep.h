@@ -40,7 +40,7 @@ void sweep_on_slurm(lua_State* L, const SweepPlan& plan);
 // Shared helpers of the sweep backends (defined in src/scene.cpp).
 bool opt_bool(lua_State* L, int t, const char* name, bool def);
 long long opt_int(lua_State* L, int t, const char* name, long long def);
-/// Option `ntasks` of table t (default 1): MPI processes per run, 1 to 65536, or raises.
+/// Option `ntasks` of table t (default 1): MPI processes per run, 1 to 65536, or raises (slurm.cpp).
 int opt_ntasks(lua_State* L, int t);
 std::string opt_string(lua_State* L, int t, const char* name, const std::string& def);
 std::string read_text_file(const std::string& path);
