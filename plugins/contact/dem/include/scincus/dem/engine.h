@@ -456,12 +456,7 @@ class Engine final : public EngineBase {
     // largest diameter wide so that touching particles are in adjacent cells.
     const double cell = std::max(2 * rmax_, 1e-9), inv = 1.0 / cell;
     double lo[3], hi[3];
-    for (int k = 0; k < 3; ++k) { lo[k] = std::numeric_limits<double>::infinity(); hi[k] = -lo[k]; }
-    for (int i = 0; i < n; ++i) {
-      lo[0] = std::min(lo[0], x_[i]); hi[0] = std::max(hi[0], x_[i]);
-      lo[1] = std::min(lo[1], y_[i]); hi[1] = std::max(hi[1], y_[i]);
-      lo[2] = std::min(lo[2], z_[i]); hi[2] = std::max(hi[2], z_[i]);
-    }
+    extent_of_particles(lo, hi);
     int nc[3];
     for (int k = 0; k < 3; ++k) {
       if (!(hi[k] >= lo[k])) { lo[k] = 0; hi[k] = 0; }
@@ -840,13 +835,14 @@ class Engine final : public EngineBase {
     }
     // grid from the particles' extent (clamped so the cell count stays bounded)
     const double cell = std::max(2 * rmax_ + cfg_.skin, 1e-9);
+    // The rebuild's per-particle passes run on the engine's threads: a
+    // rebuild comes every 20-40 steps and costs several steps' pair forces,
+    // so left serial it held the second core idle for a tenth of a swim.
+    // Each pass is a gather, a per-particle map or an exact min/max: the
+    // same result at any thread count.
+    const int T = nthreads_;
     double lo[3], hi[3];
-    for (int k = 0; k < 3; ++k) { lo[k] = std::numeric_limits<double>::infinity(); hi[k] = -lo[k]; }
-    for (int i = 0; i < n; ++i) {
-      lo[0] = std::min(lo[0], x_[i]); hi[0] = std::max(hi[0], x_[i]);
-      lo[1] = std::min(lo[1], y_[i]); hi[1] = std::max(hi[1], y_[i]);
-      lo[2] = std::min(lo[2], z_[i]); hi[2] = std::max(hi[2], z_[i]);
-    }
+    extent_of_particles(lo, hi);
     if (n == 0) for (int k = 0; k < 3; ++k) { lo[k] = 0; hi[k] = 0; }
     const double cap = std::max(64.0, 4.0 * n);
     int nc[3];
@@ -870,11 +866,9 @@ class Engine final : public EngineBase {
     // here, released at its end (not held between rebuilds).
     cell_start_.assign(ncell + 1, 0);
     cellof_.resize(n);
-    for (int i = 0; i < n; ++i) {
-      const int c = cell_index(x_[i], y_[i], z_[i]);
-      cellof_[i] = c;
-      ++cell_start_[c + 1];
-    }
+#pragma omp parallel for num_threads(T) schedule(static)
+    for (int i = 0; i < n; ++i) cellof_[i] = cell_index(x_[i], y_[i], z_[i]);
+    for (int i = 0; i < n; ++i) ++cell_start_[cellof_[i] + 1];
     for (long long c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
     std::vector<std::int32_t> perm(n);  // stable counting sort: perm[new] = old
     {
@@ -883,26 +877,16 @@ class Engine final : public EngineBase {
     }
     {
       std::vector<double> tmp(n);
-      for (auto* a : {&x_, &y_, &z_, &r_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_}) {
-        std::vector<double>& src = *a;
-        for (int k = 0; k < n; ++k) tmp[k] = src[perm[k]];
-        src.swap(tmp);
-      }
+      for (auto* a : {&x_, &y_, &z_, &r_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_}) permute_by(perm, *a, tmp);
     }
     if (sleeping())
-      for (auto* a : {&asleep_, &slow_checks_}) {
-        std::vector<std::uint8_t>& src = *a;
-        flags_tmp_.resize(n);
-        for (int k = 0; k < n; ++k) flags_tmp_[k] = src[perm[k]];
-        src.swap(flags_tmp_);
-      }
+      for (auto* a : {&asleep_, &slow_checks_}) permute_by(perm, *a, flags_tmp_);
     {
       std::vector<std::int32_t> t(n);
-      for (int k = 0; k < n; ++k) t[k] = id_[perm[k]];
-      id_.swap(t);
-      for (int k = 0; k < n; ++k) t[k] = cellof_[perm[k]];
-      cellof_.swap(t);
+      permute_by(perm, id_, t);
+      permute_by(perm, cellof_, t);
     }
+#pragma omp parallel for num_threads(T) schedule(static)
     for (int i = 0; i < n; ++i) { x0_[3 * i] = x_[i]; x0_[3 * i + 1] = y_[i]; x0_[3 * i + 2] = z_[i]; }
     // the walls in reach of x0_, with their springs carried to the new order
     lay_out_wall_history([&](int k, int slot, int c) {
@@ -911,24 +895,20 @@ class Engine final : public EngineBase {
     });
 
     // per-thread particle ranges and half lists
-    const int T = nthreads_;
     lists_.resize(T);
     bufs_.resize(T);
-    split_ranges_by_work();
+    split_ranges_for_search();
     mark_awake_cells(ncell);
+#pragma omp parallel num_threads(T)
+    build_pairs(omp_get_thread_num());
+    if (sleeping() && T > 1) resplit_lists_by_work();
 #pragma omp parallel num_threads(T)
     {
       const int t = omp_get_thread_num();
-      build_pairs(t);
       // the list is held until the next rebuild: no spare capacity from its growth
       lists_[t].i.shrink_to_fit();
       lists_[t].j.shrink_to_fit();
       if (history_) apply_pair_history(t);
-    }
-    if (history_) release_pair_carry();
-    std::vector<std::int32_t>().swap(cellof_);
-    std::vector<std::uint8_t>().swap(cell_awake_);
-    for (int t = 0; t < T; ++t) {
       ForceBuffer& b = bufs_[t];
       b.lo = range_[t];
       int hi = range_[t + 1];
@@ -941,9 +921,48 @@ class Engine final : public EngineBase {
       if (b.f.size() != need || b.f.capacity() != need) std::vector<double>(need).swap(b.f);
       else std::fill(b.f.begin(), b.f.end(), 0.0);
     }
+    if (history_) release_pair_carry();
+    std::vector<std::int32_t>().swap(cellof_);
+    std::vector<std::uint8_t>().swap(cell_awake_);
     for (int k = 0; k < n; ++k)
       if (perm[k] != k) return false;
     return true;
+  }
+
+  // lo, hi := the particles' bounding box (inf, -inf when there are none;
+  // a NaN coordinate is skipped, as std::min and std::max skip it).
+  void extent_of_particles(double lo[3], double hi[3]) const {
+    const int T = nthreads_, n = n_;
+    std::vector<double> part(6 * static_cast<std::size_t>(T));
+#pragma omp parallel num_threads(T)
+    {
+      const int t = omp_get_thread_num();
+      double l[3], h[3];
+      for (int k = 0; k < 3; ++k) { l[k] = std::numeric_limits<double>::infinity(); h[k] = -l[k]; }
+#pragma omp for schedule(static)
+      for (int i = 0; i < n; ++i) {
+        l[0] = std::min(l[0], x_[i]); h[0] = std::max(h[0], x_[i]);
+        l[1] = std::min(l[1], y_[i]); h[1] = std::max(h[1], y_[i]);
+        l[2] = std::min(l[2], z_[i]); h[2] = std::max(h[2], z_[i]);
+      }
+      for (int k = 0; k < 3; ++k) { part[6 * t + k] = l[k]; part[6 * t + 3 + k] = h[k]; }
+    }
+    for (int k = 0; k < 3; ++k) { lo[k] = std::numeric_limits<double>::infinity(); hi[k] = -lo[k]; }
+    for (int t = 0; t < T; ++t)
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], part[6 * t + k]);
+        hi[k] = std::max(hi[k], part[6 * t + 3 + k]);
+      }
+  }
+
+  // a := a in the new order (a[k] = old a[perm[k]]), through buffer tmp.
+  template <class V>
+  void permute_by(const std::vector<std::int32_t>& perm, V& a, V& tmp) const {
+    const int n = static_cast<int>(perm.size());
+    tmp.resize(n);
+#pragma omp parallel for num_threads(nthreads_) schedule(static)
+    for (int k = 0; k < n; ++k) tmp[k] = a[perm[k]];
+    a.swap(tmp);
   }
 
   // With sleep: whether each cell holds an awake particle (build_pairs).
@@ -954,17 +973,12 @@ class Engine final : public EngineBase {
       if (!asleep_[i]) cell_awake_[cellof_[i]] = 1;
   }
 
-  // Per-thread particle ranges, contiguous in memory (cell) order, with equal
-  // shares of a step's work. Without sleep every particle costs about the
-  // same: equal counts. With sleep the work sits where the bed is awake (by
-  // the robot, at one end of the x-sorted order), so a split by count left one
-  // thread all the awake beads and the other waiting at the barrier; an
-  // asleep bead costs a skipped integration and its pairs with awake
-  // neighbours only. The weights are about the ratio of those costs, from
-  // the one-thread profile of the peers' bed (an awake bead: ~4 pairs at
-  // ~16 ns and its integration at ~18 ns; a sleeper: ~2 ns). The split need
-  // not be exact, only deterministic.
-  void split_ranges_by_work() {
+  // Per-thread particle ranges for the neighbour search, contiguous in memory
+  // (cell) order. Without sleep every particle costs about the same: equal
+  // counts (and the steps keep this split). With sleep the search costs an
+  // awake bead about 40 times a sleeper, which skips the cells where all
+  // sleep (the one-thread profile of the full-size swim).
+  void split_ranges_for_search() {
     const int T = nthreads_, n = n_;
     range_.assign(T + 1, 0);
     if (!sleeping() || T == 1) {
@@ -972,15 +986,59 @@ class Engine final : public EngineBase {
       return;
     }
     constexpr long long kAwakeWeight = 40, kAsleepWeight = 1;
+    std::vector<long long> work(n);
+    for (int i = 0; i < n; ++i) work[i] = asleep_[i] ? kAsleepWeight : kAwakeWeight;
+    range_ = cut_at_equal_work(work);
+  }
+
+  // T + 1 range bounds that cut 0..n at equal shares of the summed work
+  std::vector<int> cut_at_equal_work(const std::vector<long long>& work) const {
+    const int T = nthreads_, n = static_cast<int>(work.size());
     long long total = 0;
-    for (int i = 0; i < n; ++i) total += asleep_[i] ? kAsleepWeight : kAwakeWeight;
+    for (long long w : work) total += w;
+    std::vector<int> cut(T + 1, n);
+    cut[0] = 0;
     long long done = 0;
     int t = 1;
     for (int i = 0; i < n && t < T; ++i) {
-      done += asleep_[i] ? kAsleepWeight : kAwakeWeight;
-      while (t < T && done * T >= total * t) range_[t++] = i + 1;
+      done += work[i];
+      while (t < T && done * T >= total * t) cut[t++] = i + 1;
     }
-    for (; t <= T; ++t) range_[t] = n;
+    return cut;
+  }
+
+  // With sleep the step's work sits where the bed is awake (by the robot, at
+  // one end of the cell order): equal counts left one thread nearly all of
+  // it, and the search's split gives a step's work unequally too (one thread
+  // twice the other's pairs on the full-size swim). Once the lists are built
+  // each particle's step work is known: the pairs it owns (listed with it
+  // first) and, awake, its integration. The ranges are
+  // cut again at equal shares of that work and the lists, which run in owner
+  // order, cut with them. Weights: the one-thread cost of a pair (~16 ns), an
+  // integration (~18 ns) and a skipped sleeper (~2 ns) on the peers' bed. A
+  // function of the state alone: deterministic, and the same after a resume.
+  void resplit_lists_by_work() {
+    constexpr long long kPairCost = 8, kAwakeCost = 9, kAsleepCost = 1;
+    const int T = nthreads_, n = n_;
+    std::vector<long long> work(n);
+    for (int i = 0; i < n; ++i) work[i] = asleep_[i] ? kAsleepCost : kAwakeCost;
+    for (const PairList& L : lists_)
+      for (std::int32_t i : L.i) work[i] += kPairCost;
+    std::vector<int> cut = cut_at_equal_work(work);
+    // The lists concatenated run in owner order: each new range's pairs are
+    // one slice of each old list, found by bisection and copied whole.
+    std::vector<PairList> cutl(T);
+    for (int u = 0; u < T; ++u) {
+      PairList& out = cutl[u];
+      for (const PairList& L : lists_) {
+        const auto b = std::lower_bound(L.i.begin(), L.i.end(), cut[u]) - L.i.begin();
+        const auto e = std::lower_bound(L.i.begin(), L.i.end(), cut[u + 1]) - L.i.begin();
+        out.i.insert(out.i.end(), L.i.begin() + b, L.i.begin() + e);
+        out.j.insert(out.j.end(), L.j.begin() + b, L.j.begin() + e);
+      }
+    }
+    lists_.swap(cutl);
+    range_.swap(cut);
   }
 
   // The list in use was built when the particles stood at x0_, already
@@ -1072,7 +1130,7 @@ class Engine final : public EngineBase {
     std::vector<std::int32_t> at(nh, 0);
     const Container& c = cfg_.container;
     const auto kept = [](double v) { return v != 0 || std::signbit(v); };
-    std::int32_t records = 0;
+#pragma omp parallel for num_threads(nthreads_) schedule(static)
     for (int i = 0; i < n; ++i) {
       const double reach_m = r_[i] + cfg_.skin;
       unsigned m = 0;
@@ -1084,13 +1142,15 @@ class Engine final : public EngineBase {
         if (gap_m < reach_m || (history_ && (kept(xi_of(i, s, 0)) || kept(xi_of(i, s, 1))))) m |= 1u << s;
       }
       near[i] = static_cast<std::uint8_t>(m);
-      if (!history_) continue;
-      at[i] = records;
-      records += bit_count(m);
     }
     if (!history_) {
       wall_near_.swap(near);
       return;
+    }
+    std::int32_t records = 0;
+    for (int i = 0; i < n; ++i) {
+      at[i] = records;
+      records += bit_count(near[i]);
     }
     std::vector<double> xi(2 * static_cast<std::size_t>(records));
     for (int i = 0; i < n; ++i) {
@@ -1263,50 +1323,73 @@ class Engine final : public EngineBase {
   // pairs are not listed and not needed here). Deterministic and independent
   // of threads.
   void update_sleep() {
-    const int n = n_;
+    const int n = n_, T = nthreads_;
     const double vs2 = sleep_.speed_m_s * sleep_.speed_m_s;
     std::vector<std::uint8_t>& fast = flags_tmp_;
-    fast.assign(n, 0);
-    for (int i = 0; i < n; ++i) {
-      const double v2 = vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i];
-      const double w2 = (wx_[i] * wx_[i] + wy_[i] * wy_[i] + wz_[i] * wz_[i]) * r_[i] * r_[i];
-      fast[i] = v2 > vs2 || w2 > vs2;
-    }
-    std::vector<std::uint8_t> wake(n, 0);
-    for (const BodyState& b : bodies_) {
+    fast.resize(n);
+    // each body's centre and squared reach: never asleep closer
+    std::vector<double> near_body(4 * bodies_.size());
+    for (std::size_t k = 0; k < bodies_.size(); ++k) {
+      const BodyState& b = bodies_[k];
       double m[9], h[3];
       detail::quat_to_matrix(b.q, m);
       detail::shape_aabb_half(b, m, h);
       const double reach = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]) + sleep_.body_distance_m + rmax_;
-      for (int i = 0; i < n; ++i) {
-        const double dx = x_[i] - b.pos[0], dy = y_[i] - b.pos[1], dz = z_[i] - b.pos[2];
-        if (dx * dx + dy * dy + dz * dz < reach * reach) wake[i] = 1;
-      }
+      for (int c = 0; c < 3; ++c) near_body[4 * k + c] = b.pos[c];
+      near_body[4 * k + 3] = reach * reach;
     }
-    for (const PairList& L : lists_)
+    // wake[t][i]: thread t's list has a touching fast neighbour of sleeper i
+    // (one array per thread: a pair's j may be another thread's particle)
+    std::vector<std::vector<std::uint8_t>> wake(T);
+    long long asleep_now = 0;
+#pragma omp parallel num_threads(T) reduction(+ : asleep_now)
+    {
+      const int t = omp_get_thread_num();
+#pragma omp for schedule(static)
+      for (int i = 0; i < n; ++i) {
+        const double v2 = vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i];
+        const double w2 = (wx_[i] * wx_[i] + wy_[i] * wy_[i] + wz_[i] * wz_[i]) * r_[i] * r_[i];
+        const bool moving = v2 > vs2 || w2 > vs2;
+        bool by_body = false;
+        for (std::size_t k = 0; k < bodies_.size() && !by_body; ++k) {
+          const double* b = &near_body[4 * k];
+          const double dx = x_[i] - b[0], dy = y_[i] - b[1], dz = z_[i] - b[2];
+          by_body = dx * dx + dy * dy + dz * dz < b[3];
+        }
+        // bit 0: stays awake; bit 1: moving, which also wakes the sleepers it
+        // touches (a slow bead by a body stays awake but wakes nobody)
+        fast[i] = static_cast<std::uint8_t>((moving || by_body) | (moving << 1));
+      }
+      std::vector<std::uint8_t>& w = wake[t];
+      w.assign(n, 0);
+      const PairList& L = lists_[t];
       for (std::size_t k = 0; k < L.i.size(); ++k) {
         const int i = L.i[k], j = L.j[k];
         if (asleep_[i] == asleep_[j]) continue;
         const double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
         const double rc = r_[i] + r_[j];
         if (dx * dx + dy * dy + dz * dz >= rc * rc) continue;
-        if (asleep_[i] && fast[j]) wake[i] = 1;
-        if (asleep_[j] && fast[i]) wake[j] = 1;
+        if (asleep_[i] && (fast[j] & 2)) w[i] = 1;
+        if (asleep_[j] && (fast[i] & 2)) w[j] = 1;
       }
-    long long asleep_now = 0;
-    for (int i = 0; i < n; ++i) {
-      if (wake[i] || fast[i]) {
-        asleep_[i] = 0;
-        slow_checks_[i] = 0;
-      } else if (!asleep_[i]) {
-        if (slow_checks_[i] < 255) ++slow_checks_[i];
-        if (slow_checks_[i] >= sleep_.checks) {
-          asleep_[i] = 1;
-          vx_[i] = vy_[i] = vz_[i] = 0;
-          wx_[i] = wy_[i] = wz_[i] = 0;
+#pragma omp barrier
+#pragma omp for schedule(static)
+      for (int i = 0; i < n; ++i) {
+        bool woken = fast[i] != 0;
+        for (int u = 0; u < T; ++u) woken = woken || wake[u][i];
+        if (woken) {
+          asleep_[i] = 0;
+          slow_checks_[i] = 0;
+        } else if (!asleep_[i]) {
+          if (slow_checks_[i] < 255) ++slow_checks_[i];
+          if (slow_checks_[i] >= sleep_.checks) {
+            asleep_[i] = 1;
+            vx_[i] = vy_[i] = vz_[i] = 0;
+            wx_[i] = wy_[i] = wz_[i] = 0;
+          }
         }
+        asleep_now += asleep_[i];
       }
-      asleep_now += asleep_[i];
     }
     ++sleep_check_count_;
     asleep_fraction_sum_ += n > 0 ? static_cast<double>(asleep_now) / n : 0.0;
