@@ -185,6 +185,19 @@ TEST(DemSleep, TwoThreadsShareTheAwakeWorkAndAgreeWithOne) {
   EXPECT_EQ(one.engine.stats().asleep, two.engine.stats().asleep);
 }
 
+TEST(DemSleep, ThreadCountChangedMidRunKeepsAgreeingWithOne) {
+  // The sleep check at the next rebuild reads the lists built at the old
+  // thread count (one list here, two threads asking).
+  Plough one(1, 5e-3), switched(1, 5e-3);
+  const double f1a = one.run(2000), f2a = switched.run(2000);
+  switched.engine.set_threads(2);
+  const double f1b = one.run(2000), f2b = switched.run(2000);
+  EXPECT_EQ(f2a, f1a);
+  EXPECT_NEAR(f2b, f1b, 1e-6 * std::fabs(f1b));
+  EXPECT_EQ(one.engine.stats().asleep, switched.engine.stats().asleep);
+  EXPECT_GT(switched.engine.stats().asleep, 0);
+}
+
 TEST(DemSleep, TangentialHistoryRefusesSleep) {
   EngineConfig c;
   c.container = long_bed().container;

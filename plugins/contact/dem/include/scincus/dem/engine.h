@@ -1338,8 +1338,8 @@ class Engine final : public EngineBase {
       for (int c = 0; c < 3; ++c) near_body[4 * k + c] = b.pos[c];
       near_body[4 * k + 3] = reach * reach;
     }
-    // wake[t][i]: thread t's list has a touching fast neighbour of sleeper i
-    // (one array per thread: a pair's j may be another thread's particle)
+    // wake[t][i]: the lists thread t scans hold a touching moving neighbour of
+    // sleeper i (one array per thread: a pair's j may be another's particle)
     std::vector<std::vector<std::uint8_t>> wake(T);
     long long asleep_now = 0;
 #pragma omp parallel num_threads(T) reduction(+ : asleep_now)
@@ -1362,15 +1362,18 @@ class Engine final : public EngineBase {
       }
       std::vector<std::uint8_t>& w = wake[t];
       w.assign(n, 0);
-      const PairList& L = lists_[t];
-      for (std::size_t k = 0; k < L.i.size(); ++k) {
-        const int i = L.i[k], j = L.j[k];
-        if (asleep_[i] == asleep_[j]) continue;
-        const double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
-        const double rc = r_[i] + r_[j];
-        if (dx * dx + dy * dy + dz * dz >= rc * rc) continue;
-        if (asleep_[i] && (fast[j] & 2)) w[i] = 1;
-        if (asleep_[j] && (fast[i] & 2)) w[j] = 1;
+      // the lists are the last rebuild's, perhaps at another thread count
+      for (std::size_t l = t; l < lists_.size(); l += T) {
+        const PairList& L = lists_[l];
+        for (std::size_t k = 0; k < L.i.size(); ++k) {
+          const int i = L.i[k], j = L.j[k];
+          if (asleep_[i] == asleep_[j]) continue;
+          const double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
+          const double rc = r_[i] + r_[j];
+          if (dx * dx + dy * dy + dz * dz >= rc * rc) continue;
+          if (asleep_[i] && (fast[j] & 2)) w[i] = 1;
+          if (asleep_[j] && (fast[i] & 2)) w[j] = 1;
+        }
       }
 #pragma omp barrier
 #pragma omp for schedule(static)
