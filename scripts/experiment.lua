@@ -5,6 +5,7 @@
 --   --full              the study's full-size scenes (default: the _reduced ones)
 --   --out DIR           where CSV, JSON, PNG and the runs go (default runs/<script>)
 --   --jobs N            parallel runs (default: the core count)
+--   --threads N         threads of each run (default: the cores shared among the jobs)
 --   --set KEY=VALUE     applied to every run (repeatable), e.g. --set cycles=2
 --   --values A,B,...    the swept values (each script says which quantity)
 --   --scenes F1,F2,...  scene files instead of the defaults (a tiny variant for CI)
@@ -52,6 +53,9 @@ function M.parse(spec)
     elseif k == "--jobs" then
       o.jobs = math.tointeger(tonumber(value()))
       if not o.jobs or o.jobs < 1 then error("--jobs needs a positive integer", 0) end
+    elseif k == "--threads" then
+      o.threads = math.tointeger(tonumber(value()))
+      if not o.threads or o.threads < 1 then error("--threads needs a positive integer", 0) end
     elseif k == "--set" then
       local key, v = value():match("^([^=]+)=(.*)$")
       if not key then error("--set takes KEY=VALUE", 0) end
@@ -63,7 +67,7 @@ function M.parse(spec)
     elseif k == "--quiet" then
       o.quiet = true
     elseif k == "--help" or k == "-h" then
-      print("usage: scincus script " .. spec.name .. ".lua [--full] [--out DIR] [--jobs N] [--set KEY=VALUE]..."
+      print("usage: scincus script " .. spec.name .. ".lua [--full] [--out DIR] [--jobs N] [--threads N] [--set KEY=VALUE]..."
             .. " [--values A,B,...] [--scenes F1,F2,...] [--quiet]")
       print("  --values: " .. (spec.usage or "the swept values"))
       for name, doc in pairs(spec.options or {}) do print("  --" .. name .. ": " .. doc) end
@@ -114,8 +118,8 @@ end
 
 -- A sweep that reports failed runs and carries on (their values are NaN).
 function M.sweep(scene, sets, o, subdir, keep_series)
-  local rs = scincus.sweep(scene, sets, {jobs = o.jobs, out = o.out .. "/" .. subdir, check = false,
-                                         quiet = o.quiet, series = keep_series or false})
+  local rs = scincus.sweep(scene, sets, {jobs = o.jobs, threads = o.threads, out = o.out .. "/" .. subdir,
+                                         check = false, quiet = o.quiet, series = keep_series or false})
   for i, r in ipairs(rs) do
     if r.status ~= "ok" then
       local what = {}

@@ -15,7 +15,10 @@
 --   straight part plus its two end caps). --drag straight (DEM only): the
 --   drag on the straight part alone (the bed's force on the end caps taken
 --   out), per unit of the straight length: what a segment of a chain, its
---   ends joined to its neighbours', meets.
+--   ends joined to its neighbours', meets. The medium written then has the
+--   end caps' own law too (`caps`: the bed's force on the leading and on the
+--   trailing cap, per unit of one cap's length), for a chain's free head and
+--   tail, when the angles run from 0 to 90 deg.
 --
 -- --source dem (default): the DEM bed (scenes/rod_drag_reduced.yaml, or
 --   scenes/rod_drag.yaml with --full).
@@ -88,6 +91,9 @@ for k, r in ipairs(results) do
     rod_perp_N_m = X.num(r.summary, "drag_perp_N_m"),
     f_par_sd_N_m = X.num(r.summary, "drag_par_sd_N_m"),
     f_perp_sd_N_m = X.num(r.summary, "drag_perp_sd_N_m"),
+    leading_cap_par_N_m = X.num(r.summary, "drag_par_leading_cap_N_m"),
+    trailing_cap_par_N_m = X.num(r.summary, "drag_par_trailing_cap_N_m"),
+    cap_perp_N_m = X.num(r.summary, "drag_perp_cap_N_m"),
     status = r.status,
   }
   rows[k] = row
@@ -161,6 +167,30 @@ do
   end
 end
 
+-- The caps' own law: every angle from 0 to 90 deg measured (rows in psi order).
+local caps = nil
+if drag == "straight" then
+  local measured = {}
+  for _, r in ipairs(rows) do
+    if X.finite(r.leading_cap_par_N_m) and X.finite(r.trailing_cap_par_N_m) and X.finite(r.cap_perp_N_m) then
+      measured[#measured + 1] = r
+    end
+  end
+  table.sort(measured, function(a, b) return a.psi_deg < b.psi_deg end)
+  local c = {psi_deg = {}, leading_f_par = {}, trailing_f_par = {}, f_perp = {}}
+  for k, r in ipairs(measured) do
+    c.psi_deg[k], c.leading_f_par[k], c.trailing_f_par[k], c.f_perp[k] =
+      r.psi_deg, r.leading_cap_par_N_m, r.trailing_cap_par_N_m, r.cap_perp_N_m
+  end
+  if #c.psi_deg >= 2 and c.psi_deg[1] == 0 and c.psi_deg[#c.psi_deg] == 90 then
+    c.source = "DEM drag of the lone rod's two end caps, " .. scene_file:match("([^/]+)$")
+               .. ", per unit of one cap's length (w/2)"
+    caps = c
+  else
+    print("rft_calibrate: no caps law written (it needs the caps' forces at angles from 0 to 90 deg)")
+  end
+end
+
 local medium_out = o.extra["medium-out"] or (o.out .. "/rft_medium.yaml")
 local what = source == "dem" and ("DEM drag" .. (drag == "straight" and " of the straight part" or "") .. ", "
                                   .. scene_file:match("([^/]+)$"))
@@ -174,12 +204,14 @@ F.write_medium(medium_out, {
   plane = {C_S = fit.C_S, C_F = fit.C_F, C_L = fit.C_L, gamma = fit.gamma, reference_depth_m = reference_depth,
            rms = fit.rms, source = what .. "; fit form of Maladen et al. (2009)"},
   surface = zeta and {zeta = zeta, source = zeta_note} or nil,
+  caps = caps,
   measured = {psi_deg = data.psi_deg, f_par = data.f_par, f_perp = data.f_perp},
 })
 
 local columns = {"psi_deg", "drag_along_N", "drag_across_N", "lift_N", "f_par_N_m", "f_perp_N_m", "rod_par_N_m",
                  "rod_perp_N_m", "f_par_sd_N_m",
-                 "f_perp_sd_N_m", "fit_par_N_m", "fit_perp_N_m", "li2013_par_N_m", "li2013_perp_N_m", "status"}
+                 "f_perp_sd_N_m", "fit_par_N_m", "fit_perp_N_m", "li2013_par_N_m", "li2013_perp_N_m",
+                 "leading_cap_par_N_m", "trailing_cap_par_N_m", "cap_perp_N_m", "status"}
 scincus.write_csv(o.out .. "/rft_calibrate.csv", {columns = columns, rows = rows})
 scincus.write_json(o.out .. "/rft_calibrate.json", {source = source, scene = scene_file, fit = fit, zeta = zeta,
                                                    reference_depth_m = reference_depth, medium = medium_out})

@@ -150,6 +150,14 @@ function M.write_medium(path, m)
     out[#out + 1] = "  zeta: " .. num(m.surface.zeta)
     out[#out + 1] = string.format("  source: %q", m.surface.source or "")
   end
+  if m.caps then
+    out[#out + 1] = "caps:"
+    out[#out + 1] = "  psi_deg: " .. list(m.caps.psi_deg)
+    out[#out + 1] = "  leading_f_par_N_m: " .. list(m.caps.leading_f_par)
+    out[#out + 1] = "  trailing_f_par_N_m: " .. list(m.caps.trailing_f_par)
+    out[#out + 1] = "  f_perp_N_m: " .. list(m.caps.f_perp)
+    out[#out + 1] = string.format("  source: %q", m.caps.source or "")
+  end
   if m.measured then
     out[#out + 1] = "measured:"
     out[#out + 1] = "  psi_deg: " .. list(m.measured.psi_deg)

@@ -286,24 +286,27 @@ void LammpsEngine::run(int steps) {
   if (first_run_ && !cfg_.log_path.empty()) command("log none");
   first_run_ = false;
   // The bodies' loads from every process's particles.
-  std::vector<double> sum(10 * loads_.size());
+  constexpr std::size_t kPer = 13;  // force, torque, end_force, front_end_force, contacts
+  std::vector<double> sum(kPer * loads_.size());
   for (std::size_t b = 0; b < loads_.size(); ++b) {
     for (int k = 0; k < 3; ++k) {
-      sum[10 * b + k] = loads_[b].force[k];
-      sum[10 * b + 3 + k] = loads_[b].torque[k];
-      sum[10 * b + 6 + k] = loads_[b].end_force[k];
+      sum[kPer * b + k] = loads_[b].force[k];
+      sum[kPer * b + 3 + k] = loads_[b].torque[k];
+      sum[kPer * b + 6 + k] = loads_[b].end_force[k];
+      sum[kPer * b + 9 + k] = loads_[b].front_end_force[k];
     }
-    sum[10 * b + 9] = static_cast<double>(loads_[b].contacts);
+    sum[kPer * b + 12] = static_cast<double>(loads_[b].contacts);
   }
   if (!sum.empty()) MPI_Allreduce(MPI_IN_PLACE, sum.data(), static_cast<int>(sum.size()), MPI_DOUBLE, MPI_SUM,
                                   MPI_COMM_WORLD);
   for (std::size_t b = 0; b < loads_.size(); ++b) {
     for (int k = 0; k < 3; ++k) {
-      loads_[b].force[k] = sum[10 * b + k] / steps;
-      loads_[b].torque[k] = sum[10 * b + 3 + k] / steps;
-      loads_[b].end_force[k] = sum[10 * b + 6 + k] / steps;
+      loads_[b].force[k] = sum[kPer * b + k] / steps;
+      loads_[b].torque[k] = sum[kPer * b + 3 + k] / steps;
+      loads_[b].end_force[k] = sum[kPer * b + 6 + k] / steps;
+      loads_[b].front_end_force[k] = sum[kPer * b + 9 + k] / steps;
     }
-    loads_[b].contacts = static_cast<long long>(sum[10 * b + 9]);
+    loads_[b].contacts = static_cast<long long>(sum[kPer * b + 12]);
   }
   steps_ += steps;
   time_ += steps * cfg_.engine.dt;
@@ -371,8 +374,11 @@ void LammpsEngine::couple_step(long long step, int nlocal) {
       double Tb[3];
       dem::detail::cross(cp.rb, Fb, Tb);
       for (int k = 0; k < 3; ++k) { load.force[k] += Fb[k]; load.torque[k] += Tb[k]; }
-      if (B.shape == 2 && std::fabs(cp.pl[0]) > 0.5 * B.length)
+      if (B.shape == 2 && std::fabs(cp.pl[0]) > 0.5 * B.length) {
         for (int k = 0; k < 3; ++k) load.end_force[k] += Fb[k];
+        if (cp.pl[0] > 0)
+          for (int k = 0; k < 3; ++k) load.front_end_force[k] += Fb[k];
+      }
       ++load.contacts;
     }
     // symplectic Euler, as the dem engine: v, w from the forces at x, then x from the new v

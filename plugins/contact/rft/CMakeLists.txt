@@ -2,7 +2,7 @@
 # static library (scincus_rft_core, also used by the rft_prediction sensor),
 # the `rft` contact plugin, and the standalone quasi-static solver
 # `scincus-rft-solve` (run as `scincus rft-solve`).
-add_library(scincus_rft_core STATIC rft_law.cpp quasi_static.cpp medium.cpp medium_param.cpp)
+add_library(scincus_rft_core STATIC rft_law.cpp cap_law.cpp quasi_static.cpp medium.cpp medium_param.cpp)
 target_include_directories(scincus_rft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(scincus_rft_core PUBLIC scincus scincus_locomotion PRIVATE yaml-cpp)
 target_compile_definitions(scincus_rft_core PRIVATE SCINCUS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

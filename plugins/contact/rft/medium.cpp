@@ -62,8 +62,9 @@ Medium load_medium(const std::string& path) {
   if (!root.IsMap()) throw std::runtime_error(path + ": an RFT medium file is a YAML mapping");
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
-    if (k != "format" && k != "name" && k != "description" && k != "plane" && k != "surface" && k != "measured")
-      fail(path, kv.first, k, "unknown key (expected format, name, description, plane, surface, measured)");
+    if (k != "format" && k != "name" && k != "description" && k != "plane" && k != "surface" && k != "measured" &&
+        k != "caps")
+      fail(path, kv.first, k, "unknown key (expected format, name, description, plane, surface, caps, measured)");
   }
   const std::string format = text(root, "format");
   if (!format.empty() && format != "scincus-rft-medium-1")
@@ -121,6 +122,37 @@ Medium load_medium(const std::string& path) {
       }
       m.surface.coefficients = k;
     }
+  }
+  if (const YAML::Node c = root["caps"]) {
+    if (!c.IsMap()) fail(path, c, "caps", "must be a mapping");
+    if (!m.has_plane) fail(path, c, "caps", "the end caps' law completes a `plane` law, and the medium has none");
+    for (const auto& kv : c) {
+      const std::string k = kv.first.as<std::string>();
+      if (k != "psi_deg" && k != "leading_f_par_N_m" && k != "trailing_f_par_N_m" && k != "f_perp_N_m" &&
+          k != "source")
+        fail(path, kv.first, "caps." + k,
+             "unknown key (expected psi_deg, leading_f_par_N_m, trailing_f_par_N_m, f_perp_N_m, source)");
+    }
+    CapLaw& law = m.caps;
+    law.psi_deg = numbers(path, c, "psi_deg");
+    law.leading_f_par_N_m = numbers(path, c, "leading_f_par_N_m");
+    law.trailing_f_par_N_m = numbers(path, c, "trailing_f_par_N_m");
+    law.f_perp_N_m = numbers(path, c, "f_perp_N_m");
+    const auto& psi = law.psi_deg;
+    if (psi.size() < 2) fail(path, c, "caps.psi_deg", "needs at least two angles, from 0 to 90 deg");
+    if (law.leading_f_par_N_m.size() != psi.size() || law.trailing_f_par_N_m.size() != psi.size() ||
+        law.f_perp_N_m.size() != psi.size())
+      fail(path, c, "caps", "psi_deg, leading_f_par_N_m, trailing_f_par_N_m and f_perp_N_m must have the same length");
+    if (psi.front() != 0.0 || psi.back() != 90.0)
+      fail(path, c["psi_deg"], "caps.psi_deg", "must run from 0 to 90 deg (the law is not extrapolated)");
+    for (size_t k = 1; k < psi.size(); ++k)
+      if (!(psi[k] > psi[k - 1])) fail(path, c["psi_deg"], "caps.psi_deg", "must be strictly ascending");
+    for (size_t k = 0; k < psi.size(); ++k)
+      if (!std::isfinite(law.leading_f_par_N_m[k]) || !std::isfinite(law.trailing_f_par_N_m[k]) ||
+          !std::isfinite(law.f_perp_N_m[k]))
+        fail(path, c, "caps", "forces must be finite numbers");
+    m.caps_source = text(c, "source");
+    m.has_caps = true;
   }
   if (const YAML::Node d = root["measured"]) {
     m.measured_psi_deg = numbers(path, d, "psi_deg");

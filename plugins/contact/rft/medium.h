@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cap_law.h"
 #include "rft_law.h"
 
 namespace scincus::rft {
@@ -19,6 +20,10 @@ struct Medium {
   bool has_surface = false;
   SurfaceLaw surface;
   std::string surface_source;
+  // The free end caps' own law (optional; with the plane law only).
+  bool has_caps = false;
+  CapLaw caps;
+  std::string caps_source;
   // The drag data the in-plane fit came from (optional).
   std::vector<double> measured_psi_deg, measured_f_par_N_m, measured_f_perp_N_m;
 };

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <scincus/locomotion/swim.h>
 #include <stdexcept>
+#include <utility>
 
 namespace scincus::rft {
 
@@ -23,8 +24,8 @@ void WaveGait::joint_angles(int segments, double t_s, std::vector<double>& angle
                     std::sin(2 * kPi * wavelengths * i / segments - 2 * kPi * frequency_hz * t_s);
 }
 
-QuasiStaticSwimmer::QuasiStaticSwimmer(ChainBody body, WaveGait gait, PlaneLaw law, QsOptions options)
-    : body_(body), gait_(gait), law_(law), options_(options) {
+QuasiStaticSwimmer::QuasiStaticSwimmer(ChainBody body, WaveGait gait, PlaneLaw law, QsOptions options, CapLaw caps)
+    : body_(body), gait_(gait), law_(law), options_(options), caps_(std::move(caps)) {
   if (body_.segments < 1) throw std::invalid_argument("the quasi-static swimmer needs at least one segment");
   if (!(body_.length_m > 0)) throw std::invalid_argument("the body length must be positive");
   if (!(gait_.frequency_hz > 0)) throw std::invalid_argument("the gait frequency must be positive");
@@ -106,7 +107,21 @@ BodyElements QuasiStaticSwimmer::elements(double t) const {
   shape(t - dt, pb, ax, ln);
   e.shape_velocity_m_s.resize(e.position_m.size());
   for (size_t i = 0; i < pa.size(); ++i) e.shape_velocity_m_s[i] = (pa[i] - pb[i]) / (2 * dt);
+  // shape() puts the head's cap first and the tail's last.
+  e.cap_side.assign(e.position_m.size(), 0);
+  if (body_.end_caps && body_.width_m > 0) {
+    const size_t mc = static_cast<size_t>(body_.elements_per_cap), n = e.cap_side.size();
+    for (size_t j = 0; j < mc; ++j) {
+      e.cap_side[j] = 1;
+      e.cap_side[n - 1 - j] = -1;
+    }
+  }
   return e;
+}
+
+Eigen::Vector2d QuasiStaticSwimmer::element_force(const BodyElements& e, size_t i, const Eigen::Vector2d& v) const {
+  if (e.cap_side[i] != 0 && !caps_.empty()) return caps_.force(v, e.cap_side[i] * e.axis[i], 0.0);
+  return law_.force(v, e.axis[i], 0.0);
 }
 
 Eigen::Vector3d QuasiStaticSwimmer::net_load(const BodyElements& e, const Eigen::Vector3d& q) const {
@@ -116,7 +131,7 @@ Eigen::Vector3d QuasiStaticSwimmer::net_load(const BodyElements& e, const Eigen:
   for (size_t i = 0; i < e.position_m.size(); ++i) {
     const Eigen::Vector2d& r = e.position_m[i];
     const Eigen::Vector2d v = V + om * Eigen::Vector2d(-r.y(), r.x()) + e.shape_velocity_m_s[i];
-    const Eigen::Vector2d f = law_.force(v, e.axis[i], 0.0) * e.length_m[i];
+    const Eigen::Vector2d f = element_force(e, i, v) * e.length_m[i];
     load.x() += f.x();
     load.y() += f.y();
     load.z() += cross2(r, f);
@@ -178,7 +193,7 @@ QsInstant QuasiStaticSwimmer::solve_instant(double t, const Eigen::Vector3d& gue
   for (size_t i = 0; i < e.position_m.size(); ++i) {
     const Eigen::Vector2d& rr = e.position_m[i];
     const Eigen::Vector2d v = q.head<2>() + q.z() * Eigen::Vector2d(-rr.y(), rr.x()) + e.shape_velocity_m_s[i];
-    scale += law_.force(v, e.axis[i], 0.0).norm() * e.length_m[i];
+    scale += element_force(e, i, v).norm() * e.length_m[i];
   }
   out.drag_scale_N = scale;
   return out;

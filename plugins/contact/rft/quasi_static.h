@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "cap_law.h"
 #include "rft_law.h"
 
 namespace scincus::rft {
@@ -81,11 +82,14 @@ struct BodyElements {
   std::vector<Eigen::Vector2d> axis;         // unit tangents (toward the head)
   std::vector<Eigen::Vector2d> shape_velocity_m_s;  // d/dt of position in the body frame
   std::vector<double> length_m;
+  std::vector<int> cap_side;  // +1: the head's front cap, -1: the tail's back cap, 0: a segment's element
 };
 
 class QuasiStaticSwimmer {
  public:
-  QuasiStaticSwimmer(ChainBody body, WaveGait gait, PlaneLaw law, QsOptions options = {});
+  /// `caps`, when not empty, is the law of the head's and tail's free caps
+  /// (the plane law acts on every other element).
+  QuasiStaticSwimmer(ChainBody body, WaveGait gait, PlaneLaw law, QsOptions options = {}, CapLaw caps = {});
 
   /// Elements at time t in the body frame.
   BodyElements elements(double t_s) const;
@@ -107,6 +111,9 @@ class QuasiStaticSwimmer {
   WaveGait gait_;
   PlaneLaw law_;
   QsOptions options_;
+  CapLaw caps_;
+  /// The force per unit length on element i moving with v.
+  Eigen::Vector2d element_force(const BodyElements& e, size_t i, const Eigen::Vector2d& v) const;
 };
 
 }  // namespace scincus::rft

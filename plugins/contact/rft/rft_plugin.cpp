@@ -35,18 +35,19 @@ std::vector<BodyElement> plane_elements(const Shape& s, double el, bool cap_fron
   } else {
     return out;  // a sphere has no axis
   }
-  auto add = [&](double x0, double x1, int n) {
+  auto add = [&](double x0, double x1, int n, int cap_side) {
     for (int i = 0; i < n; ++i) {
       BodyElement e;
       e.position_m = Vec3(x0 + (x1 - x0) * (i + 0.5) / n, 0, 0);
       e.axis = Vec3::UnitX();
       e.size = (x1 - x0) / n;
+      e.cap_side = cap_side;
       out.push_back(e);
     }
   };
-  if (straight > 0) add(-0.5 * straight, 0.5 * straight, pieces(straight, el));
-  if (cap > 0 && cap_front) add(0.5 * straight, 0.5 * straight + cap, pieces(cap, el));
-  if (cap > 0 && cap_back) add(-0.5 * straight - cap, -0.5 * straight, pieces(cap, el));
+  if (straight > 0) add(-0.5 * straight, 0.5 * straight, pieces(straight, el), 0);
+  if (cap > 0 && cap_front) add(0.5 * straight, 0.5 * straight + cap, pieces(cap, el), 1);
+  if (cap > 0 && cap_back) add(-0.5 * straight - cap, -0.5 * straight, pieces(cap, el), -1);
   return out;
 }
 
@@ -200,7 +201,9 @@ void RftContact::setup(World& world) {
     throw p_.error("bodies", surface_ ? "no body of the scene to apply the medium to"
                                       : "no body with an axis (segment prism or box) to apply the in-plane law to");
   world.summary().set("rft_medium", medium_.path);
-  world.summary().set("rft_law", surface_ ? "surface (Li, Zhang & Goldman 2013)" : "plane (Maladen et al. 2009 form)");
+  world.summary().set("rft_law", surface_                ? "surface (Li, Zhang & Goldman 2013)"
+                                 : medium_.has_caps ? "plane (Maladen et al. 2009 form), free caps: the medium's caps law"
+                                                    : "plane (Maladen et al. 2009 form)");
 }
 
 double RftContact::max_stable_dt_s(const World& world) const {
@@ -224,7 +227,8 @@ double RftContact::max_stable_dt_s(const World& world) const {
           const double zc = world.body_pose(m.handle).position_m.z();
           depth_factor = std::max(1.0, (surface_z_m_ - zc) / medium_.plane.reference_depth_m);
         }
-        f = medium_.plane.max_force_N_m() * depth_factor * e.size;
+        const bool own_cap_law = e.cap_side != 0 && medium_.has_caps;
+        f = (own_cap_law ? medium_.caps.max_force_N_m() : medium_.plane.max_force_N_m()) * depth_factor * e.size;
       }
       force += f;
       moment += f * e.position_m.head<2>().squaredNorm();
@@ -287,7 +291,9 @@ void RftContact::body_wrench(const BodyModel& m, const Pose& pose, const Vec3& v
       const Vec3 axis = pose.orientation * e.axis;
       Eigen::Vector2d a2(axis.x(), axis.y());
       if (a2.norm() < 1e-9) continue;  // axis vertical: no in-plane law
-      const Eigen::Vector2d f2 = medium_.plane.force(Eigen::Vector2d(v.x(), v.y()), a2, reg);
+      const Eigen::Vector2d vh(v.x(), v.y());
+      const Eigen::Vector2d f2 = e.cap_side != 0 && medium_.has_caps ? medium_.caps.force(vh, e.cap_side * a2, reg)
+                                                                    : medium_.plane.force(vh, a2, reg);
       f = factor * e.size * Vec3(f2.x(), f2.y(), 0.0);
     }
     force += f;
@@ -351,7 +357,9 @@ SCINCUS_PLUGIN_LIBRARY(rft) {
       [](const ParamSet& p) -> std::unique_ptr<PluginBase> { return std::make_unique<rft::RftContact>(p); }};
   info.outputs = {
       summary_key("rft_medium", "", "the RFT medium file used"),
-      summary_key("rft_law", "", "which law: surface (Li, Zhang & Goldman 2013) or plane (Maladen et al. 2009 form)"),
+      summary_key("rft_law", "",
+                  "which law: surface (Li, Zhang & Goldman 2013) or plane (Maladen et al. 2009 form), and whether the "
+                  "free end caps had the medium's own caps law"),
       summary_key("rft_max_body_force_N", "N", "largest force the medium put on one body in a step"),
   };
   registry.add(std::move(info));

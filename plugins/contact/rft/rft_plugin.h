@@ -19,6 +19,7 @@ struct BodyElement {
   Vec3 axis = Vec3::UnitX();     // plane law: the element's axis
   Vec3 normal = Vec3::UnitZ();   // surface law: outward normal
   double size = 0.0;             // plane law: length (m); surface law: area (m^2)
+  int cap_side = 0;              // plane law: +1 on the front cap (body +x), -1 on the back cap, 0 elsewhere
 };
 
 /// Elements of a body for the plane law: its axis (body x) cut into pieces

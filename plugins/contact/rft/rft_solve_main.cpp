@@ -3,7 +3,7 @@
 //   scincus rft-solve --medium media/study_beads_rft.yaml [--segments N|smooth|5,7,15,smooth]
 //                     [--A-over-lambda 0.2 | --amplitude-rad B] [--wavelengths 1] [--frequency-hz 0.5]
 //                     [--length-m 0.48] [--width-m 0.028] [--no-end-caps] [--elements-per-segment 8]
-//                     [--steps 32] [--json FILE] [--series FILE] [--bench]
+//                     [--steps 32] [--cap-leading-share S | --no-cap-law] [--json FILE] [--series FILE] [--bench]
 //
 // Prints one JSON object per body (a JSON list with several --segments) with
 // the forward speed, wavelength, wave speed and wave efficiency; exit codes as
@@ -34,8 +34,12 @@ constexpr int kSmoothSegments = 240;
 const char* kUsage =
     "usage: scincus rft-solve --medium FILE [--segments N|smooth|N1,N2,...] [--A-over-lambda X | --amplitude-rad B]\n"
     "                         [--wavelengths XI] [--frequency-hz F] [--length-m L] [--width-m W] [--no-end-caps]\n"
-    "                         [--elements-per-segment M] [--steps K] [--json FILE] [--series FILE] [--bench]\n"
-    "Quasi-static RFT swimmer (in-plane law of the medium file): forward speed and wave efficiency.\n";
+    "                         [--elements-per-segment M] [--steps K] [--cap-leading-share S | --no-cap-law]\n"
+    "                         [--json FILE] [--series FILE] [--bench]\n"
+    "Quasi-static RFT swimmer (in-plane law of the medium file): forward speed and wave efficiency.\n"
+    "A medium with a `caps` law gives it to the head's and tail's free caps; --cap-leading-share S replaces\n"
+    "the medium's split of the caps' axial force (JSON cap_leading_share -1: the medium's), --no-cap-law\n"
+    "gives the caps the plane law.\n";
 
 struct Args {
   std::string medium;
@@ -49,6 +53,8 @@ struct Args {
   bool end_caps = true;
   int elements = 8;
   int steps = 32;
+  double cap_leading_share = -1.0;  // < 0: the medium's
+  bool cap_law = true;
   std::string json, series;
   bool bench = false;
 };
@@ -98,6 +104,10 @@ Args parse(int argc, char** argv) {
     else if (k == "--no-end-caps") a.end_caps = false;
     else if (k == "--elements-per-segment") a.elements = static_cast<int>(to_number(k, value()));
     else if (k == "--steps") a.steps = static_cast<int>(to_number(k, value()));
+    else if (k == "--cap-leading-share") {
+      a.cap_leading_share = to_number(k, value());
+      if (!(a.cap_leading_share >= 0 && a.cap_leading_share <= 1)) throw Bad("--cap-leading-share must be in [0, 1]");
+    } else if (k == "--no-cap-law") a.cap_law = false;
     else if (k == "--json") a.json = value();
     else if (k == "--series") a.series = value();
     else if (k == "--bench") a.bench = true;
@@ -134,13 +144,14 @@ std::string json_of(const Case& c, const Args& a, const Medium& m) {
                 "\"lateral_speed_m_s\": %.3g, \"rotation_per_cycle_rad\": %.3g, \"wavelength_m\": %.9g, "
                 "\"wave_speed_m_s\": %.9g, \"wave_efficiency\": %.9g, \"body_lengths_per_cycle\": %.9g, "
                 "\"max_relative_force\": %.3g, \"max_relative_torque\": %.3g, \"converged\": %s, "
-                "\"solves\": %d, \"wall_s\": %.6g}",
+                "\"cap_law\": %s, \"cap_leading_share\": %.6g, \"solves\": %d, \"wall_s\": %.6g}",
                 m.path.c_str(), c.segments, c.smooth ? "true" : "false", a.length_m, a.width_m,
                 a.end_caps ? "true" : "false", a.frequency_hz, a.wavelengths,
                 a.amplitude_rad > 0 ? 0.0 : a.A_over_lambda, c.beta0, r.A_over_lambda, r.forward_speed_m_s,
                 r.lateral_speed_m_s, r.rotation_per_cycle_rad, r.wavelength_m, r.wave_speed_m_s, r.wave_efficiency,
                 r.body_lengths_per_cycle, r.max_relative_force, r.max_relative_torque,
-                r.converged ? "true" : "false", r.solves, c.wall_s);
+                r.converged ? "true" : "false", m.has_caps ? "true" : "false", a.cap_leading_share,
+                r.solves, c.wall_s);
   return buf;
 }
 
@@ -157,7 +168,7 @@ QuasiStaticSwimmer make(const Args& a, const Medium& m, int n, double beta0) {
   g.frequency_hz = a.frequency_hz;
   QsOptions o;
   o.steps_per_cycle = a.steps;
-  return QuasiStaticSwimmer(body, g, m.plane, o);
+  return QuasiStaticSwimmer(body, g, m.plane, o, m.has_caps ? m.caps : CapLaw{});
 }
 
 void bench(const Args& a, const Medium& m) {
@@ -208,6 +219,11 @@ int main(int argc, char** argv) {
     a = parse(argc, argv);
     medium = load_medium(a.medium);
     if (!medium.has_plane) throw Bad(a.medium + ": the medium has no `plane` law");
+    if (!a.cap_law) medium.has_caps = false;
+    if (a.cap_leading_share >= 0) {
+      if (!medium.has_caps) throw Bad("--cap-leading-share: the medium " + a.medium + " has no `caps` law");
+      medium.caps.split_axial(a.cap_leading_share);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "scincus rft-solve: %s\n%s", e.what(), kUsage);
     return 2;

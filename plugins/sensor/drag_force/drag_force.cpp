@@ -36,6 +36,7 @@ class DragForce : public SensorPlugin {
     // the end caps (from the DEM bed's split of the force, where present).
     loads_ = world.find_service<dem::BodyLoadsView>();
     straight_m_ = s.kind == ShapeKind::SegmentPrism ? s.length_m : 0.0;
+    cap_m_ = s.kind == ShapeKind::SegmentPrism ? 0.5 * s.width_m : 0.0;
     const double duration = world.settings().duration_s;
     from_s_ = p_.real("average_from_s");
     if (from_s_ < 0) from_s_ = 0.5 * duration;
@@ -81,6 +82,16 @@ class DragForce : public SensorPlugin {
         const Eigen::Vector2d fs(f.x() - l.end_force[0], f.y() - l.end_force[1]);
         sum_ends_[0] += -fs.dot(t) * (vt >= 0 ? 1.0 : -1.0) / straight_m_;
         sum_ends_[1] += -fs.dot(n) * (vn >= 0 ? 1.0 : -1.0) / straight_m_;
+        // Each cap per unit of its length (w/2); the front one (+x) leads
+        // when the body moves toward +x along its axis.
+        const Eigen::Vector2d front(l.front_end_force[0], l.front_end_force[1]);
+        const Eigen::Vector2d back = Eigen::Vector2d(l.end_force[0], l.end_force[1]) - front;
+        const Eigen::Vector2d& leading = vt >= 0 ? front : back;
+        const Eigen::Vector2d& trailing = vt >= 0 ? back : front;
+        const double sign_t = vt >= 0 ? 1.0 : -1.0, sign_n = vn >= 0 ? 1.0 : -1.0;
+        sum_caps_[0] += -leading.dot(t) * sign_t / cap_m_;
+        sum_caps_[1] += -trailing.dot(t) * sign_t / cap_m_;
+        sum_caps_[2] += -0.5 * (front + back).dot(n) * sign_n / cap_m_;
       }
     }
   }
@@ -92,6 +103,7 @@ class DragForce : public SensorPlugin {
     for (int k = 0; k < 5; ++k) { out.value(sum_[k]); out.value(sq_[k]); }
     out.value(sum_ends_[0]);
     out.value(sum_ends_[1]);
+    for (double c : sum_caps_) out.value(c);
   }
   void load_state(StateReader& in) override {
     clock_.load_state(in);
@@ -100,6 +112,7 @@ class DragForce : public SensorPlugin {
     for (int k = 0; k < 5; ++k) { in.value(sum_[k]); in.value(sq_[k]); }
     in.value(sum_ends_[0]);
     in.value(sum_ends_[1]);
+    for (double& c : sum_caps_) in.value(c);
   }
 
   void finish(World& world) override {
@@ -123,6 +136,10 @@ class DragForce : public SensorPlugin {
       s.set("drag_straight_length_m", straight_m_);
       s.set("drag_par_straight_N_m", sum_ends_[0] / n_);
       s.set("drag_perp_straight_N_m", sum_ends_[1] / n_);
+      s.set("drag_cap_length_m", cap_m_);
+      s.set("drag_par_leading_cap_N_m", sum_caps_[0] / n_);
+      s.set("drag_par_trailing_cap_N_m", sum_caps_[1] / n_);
+      s.set("drag_perp_cap_N_m", sum_caps_[2] / n_);
     }
     // Fluctuations (standard deviation of the samples, not of the mean).
     s.set("drag_along_sd_N", sd(0));
@@ -142,7 +159,9 @@ class DragForce : public SensorPlugin {
   const dem::BodyLoadsView* loads_ = nullptr;
   double straight_m_ = 0.0;
   double sum_ends_[2] = {0, 0};  // par, perp of the straight part (N/m)
-  bool has_ends() const { return loads_ && straight_m_ > 0; }
+  double cap_m_ = 0.0;           // one end cap's RFT length, w/2
+  double sum_caps_[3] = {0, 0, 0};  // par of the leading and the trailing cap, perp of either (N/m of one cap)
+  bool has_ends() const { return loads_ && straight_m_ > 0 && cap_m_ > 0; }
 };
 
 }  // namespace scincus::sensors
@@ -185,6 +204,13 @@ SCINCUS_PLUGIN_LIBRARY(drag_force) {
                   "in a DEM bed, a segment prism: drag_par_N_m without the end caps, per straight length"),
       summary_key("drag_perp_straight_N_m", "N/m",
                   "in a DEM bed, a segment prism: drag_perp_N_m without the end caps, per straight length"),
+      summary_key("drag_cap_length_m", "m", "in a DEM bed, a segment prism: one end cap's length, width/2"),
+      summary_key("drag_par_leading_cap_N_m", "N/m",
+                  "in a DEM bed, a segment prism: F_par on the cap that leads along the axis, per cap length"),
+      summary_key("drag_par_trailing_cap_N_m", "N/m",
+                  "in a DEM bed, a segment prism: F_par on the cap that trails, per cap length"),
+      summary_key("drag_perp_cap_N_m", "N/m",
+                  "in a DEM bed, a segment prism: F_perp on a cap (the mean of the two), per cap length"),
       summary_key("drag_along_sd_N", "N", "standard deviation of the drag_along_N samples (the fluctuation)"),
       summary_key("drag_across_sd_N", "N", "standard deviation of the drag_across_N samples"),
       summary_key("drag_par_sd_N_m", "N/m", "standard deviation of the F_par samples"),

@@ -30,6 +30,7 @@ class RftPrediction : public SensorPlugin {
   double wall_s_ = 0.0;
   int segments_ = 0;
   double amplitude_ = 0.0;
+  bool cap_law_ = false;
 };
 
 std::vector<ParamDecl> prediction_param_decls() {
@@ -85,12 +86,13 @@ void RftPrediction::setup(World& world) {
   o.tolerance = p_.real("tolerance");
   auto t0 = std::chrono::steady_clock::now();
   try {
-    result_ = QuasiStaticSwimmer(body, wave, medium.plane, o).solve_cycle();
+    result_ = QuasiStaticSwimmer(body, wave, medium.plane, o, medium.has_caps ? medium.caps : CapLaw{}).solve_cycle();
   } catch (const std::exception& e) {
     throw p_.error("medium", e.what());
   }
   wall_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   segments_ = body.segments;
+  cap_law_ = medium.has_caps && body.end_caps;
   amplitude_ = wave.amplitude_rad;
   done_ = true;
 }
@@ -110,6 +112,7 @@ void RftPrediction::finish(World& world) {
   s.set("rft_solve_wall_s", wall_s_);
   s.set("rft_segments", static_cast<long long>(segments_));
   s.set("rft_amplitude_rad", amplitude_);
+  s.set("rft_cap_law", cap_law_);
 }
 
 }  // namespace
@@ -137,6 +140,7 @@ SCINCUS_PLUGIN_LIBRARY(rft_prediction) {
       summary_key("rft_solve_wall_s", "s", "wall-clock time of the quasi-static solve"),
       summary_key("rft_segments", "", "segments of the predicted body (the robot's, or `segments`)"),
       summary_key("rft_amplitude_rad", "rad", "beta0 of the prediction (the gait's, or calibrated for `segments`)"),
+      summary_key("rft_cap_law", "", "whether the head's and tail's free caps had the medium's `caps` law"),
   };
   registry.add(std::move(info));
 }

@@ -724,7 +724,12 @@ class Engine final : public EngineBase {
     }
     if (steps > 0)
       for (auto& l : loads_)
-        for (int k = 0; k < 3; ++k) { l.force[k] /= steps; l.torque[k] /= steps; l.end_force[k] /= steps; }
+        for (int k = 0; k < 3; ++k) {
+          l.force[k] /= steps;
+          l.torque[k] /= steps;
+          l.end_force[k] /= steps;
+          l.front_end_force[k] /= steps;
+        }
     // Bodies move kinematically within the run: leave them at their end pose.
     for (auto& b : bodies_) advance_body(b, steps * cfg_.dt);
   }
@@ -1640,8 +1645,11 @@ class Engine final : public EngineBase {
             double Tb[3];
             detail::cross(rb, Fb, Tb);
             for (int k = 0; k < 3; ++k) { load.force[k] += Fb[k]; load.torque[k] += Tb[k]; }
-            if (b.shape == 2 && std::fabs(pl[0]) > 0.5 * b.length)
+            if (b.shape == 2 && std::fabs(pl[0]) > 0.5 * b.length) {
               for (int k = 0; k < 3; ++k) load.end_force[k] += Fb[k];
+              if (pl[0] > 0)
+                for (int k = 0; k < 3; ++k) load.front_end_force[k] += Fb[k];
+            }
             ++load.contacts;
           }
         }

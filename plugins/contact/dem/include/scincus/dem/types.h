@@ -81,6 +81,9 @@ struct BodyLoad {
   // its straight part): what a lone rod meets and a segment of a chain, whose
   // ends are joined to its neighbours', mostly does not.
   double end_force[3] = {0, 0, 0};
+  // The part of `end_force` on the cap at the body's +x end (a chain's head
+  // front): with it, which cap of a lone rod ploughs and which trails.
+  double front_end_force[3] = {0, 0, 0};
 };
 
 /// A World service (World::find_service<dem::BodyLoadsView>()): the bed's
