@@ -1,13 +1,15 @@
 // The RFT plugins as a user runs them: the rod dragged through an RFT medium
 // returns the medium's own law; the calibration script recovers the
 // coefficients of synthetic drag; the dynamic (Bullet) robot in the RFT
-// medium swims as fast as the quasi-static solver predicts; bad medium files
+// medium swims as fast as the quasi-static solver predicts; a medium's caps
+// law acts on the free caps; bad medium files
 // are bad input; `scincus rft-solve` works.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
+#include "contact/rft/medium.h"
 #include "contact/rft/rft_law.h"
 #include "test_util.h"
 
@@ -110,6 +112,33 @@ TEST(RftSwim, CoarseTimeStepIsRefused) {
                                 " --set sensors.rft_prediction.medium=" + source_path("media/synthetic_test.yaml"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("too coarse"), std::string::npos) << r.output;
+}
+
+TEST(RftRodDrag, FreeCapsTakeTheMediumsCapsLaw) {
+  // The rod's two caps are free: with the medium's `caps` table the drag is
+  // the straight part's law on the straight part plus the leading and the
+  // trailing cap's own forces (away from psi 0 and 90, where the sign of the
+  // velocity's part across or along the axis is moot).
+  const rft::Medium m = rft::load_medium(source_path("media/study_beads_segment_rft.yaml"));
+  ASSERT_TRUE(m.has_caps);
+  const double straight_m = 0.48 / 7, cap_m = 0.014, rod_m = straight_m + 2 * cap_m;
+  const std::string dir = make_temp_dir("rft_caps_rod");
+  for (double psi : {15.0, 30.0, 60.0}) {
+    const std::string out = dir + "/psi" + std::to_string(static_cast<int>(psi));
+    CommandResult r = run_scincus("run " + scene("rod_drag_rft.yaml") + " --quiet --out " + out +
+                                  " --set contacts.rft.medium=" + source_path("media/study_beads_segment_rft.yaml") +
+                                  " --set psi_deg=" + std::to_string(psi));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string s = read_text(out + "/summary.json");
+    const double psi_rad = psi * kPi / 180.0;
+    const Eigen::Vector3d cap = m.caps.table_at(psi_rad);
+    const double par = (m.plane.f_par(psi_rad) * straight_m + (cap.x() + cap.y()) * cap_m) / rod_m;
+    const double perp = (m.plane.f_perp(psi_rad) * straight_m + 2 * cap.z() * cap_m) / rod_m;
+    EXPECT_NEAR(json_number(s, "drag_par_N_m"), par, 1e-6 * m.plane.max_force_N_m()) << psi;
+    EXPECT_NEAR(json_number(s, "drag_perp_N_m"), perp, 1e-6 * m.plane.max_force_N_m()) << psi;
+    // and not the plane law alone: the caps' table is what the rod meets
+    if (psi == 15.0) EXPECT_GT(json_number(s, "drag_par_N_m"), 2 * m.plane.f_par(psi_rad));
+  }
 }
 
 TEST(RftMedium, BadFilesAreBadInput) {
