@@ -107,15 +107,18 @@ BodyElements QuasiStaticSwimmer::elements(double t) const {
   shape(t - dt, pb, ax, ln);
   e.shape_velocity_m_s.resize(e.position_m.size());
   for (size_t i = 0; i < pa.size(); ++i) e.shape_velocity_m_s[i] = (pa[i] - pb[i]) / (2 * dt);
-  // shape() puts the head's cap first and the tail's last.
-  e.cap_side.assign(e.position_m.size(), 0);
-  if (body_.end_caps && body_.width_m > 0) {
-    const size_t mc = static_cast<size_t>(body_.elements_per_cap), n = e.cap_side.size();
-    for (size_t j = 0; j < mc; ++j) {
-      e.cap_side[j] = 1;
-      e.cap_side[n - 1 - j] = -1;
-    }
+  // shape() puts the head's cap first, then each segment's elements head to
+  // tail, and the tail's cap last.
+  const size_t count = e.position_m.size();
+  const size_t mc = body_.end_caps && body_.width_m > 0 ? static_cast<size_t>(body_.elements_per_cap) : 0;
+  e.cap_side.assign(count, 0);
+  e.segment.assign(count, body_.segments - 1);
+  for (size_t j = 0; j < mc; ++j) {
+    e.cap_side[j] = 1;
+    e.cap_side[count - 1 - j] = -1;
   }
+  for (size_t i = 0; i + mc < count; ++i)
+    e.segment[i] = i < mc ? 0 : static_cast<int>((i - mc) / static_cast<size_t>(body_.elements_per_segment));
   return e;
 }
 
@@ -260,6 +263,29 @@ QsResult QuasiStaticSwimmer::solve_cycle() const {
   res.wave_speed_m_s = gait_.frequency_hz * res.wavelength_m;
   res.wave_efficiency = res.wave_speed_m_s > 0 ? res.forward_speed_m_s / res.wave_speed_m_s : 0.0;
   res.body_lengths_per_cycle = res.forward_speed_m_s * T / L;
+  // Forces per segment over the 2K equally spaced nodes of [0, T).
+  const int n = body_.segments;
+  res.segment_force_along_N.assign(n, 0.0);
+  res.segment_force_across_abs_N.assign(n, 0.0);
+  std::vector<Eigen::Vector2d> on_segment(n);
+  for (int k = 0; k < 2 * K; ++k) {
+    const QsInstant& q = nodes[k];
+    const BodyElements e = elements(q.t_s);
+    std::fill(on_segment.begin(), on_segment.end(), Eigen::Vector2d::Zero());
+    std::vector<Eigen::Vector2d> axis(n, Eigen::Vector2d::Zero());
+    for (size_t i = 0; i < e.position_m.size(); ++i) {
+      const Eigen::Vector2d& r = e.position_m[i];
+      const Eigen::Vector2d v =
+          q.velocity_m_s + q.angular_velocity_rad_s * Eigen::Vector2d(-r.y(), r.x()) + e.shape_velocity_m_s[i];
+      on_segment[e.segment[i]] += element_force(e, i, v) * e.length_m[i];
+      if (e.cap_side[i] == 0) axis[e.segment[i]] = e.axis[i];
+    }
+    for (int j = 0; j < n; ++j) {
+      const Eigen::Vector2d across(-axis[j].y(), axis[j].x());
+      res.segment_force_along_N[j] += on_segment[j].dot(axis[j]) / (2 * K);
+      res.segment_force_across_abs_N[j] += std::abs(on_segment[j].dot(across)) / (2 * K);
+    }
+  }
   res.instants = std::move(nodes);
   return res;
 }

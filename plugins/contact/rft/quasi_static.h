@@ -73,6 +73,11 @@ struct QsResult {
   bool converged = true;
   int solves = 0;
   int max_iterations_used = 0;
+  // The medium's force on each segment (head first), as sensor/segment_forces
+  // measures it in a DEM bed, averaged over the cycle's instants: along the
+  // segment's axis (positive toward the head) and the magnitude across it.
+  std::vector<double> segment_force_along_N;
+  std::vector<double> segment_force_across_abs_N;
   std::vector<QsInstant> instants;   // the RK4 nodes, in time order
 };
 
@@ -83,6 +88,7 @@ struct BodyElements {
   std::vector<Eigen::Vector2d> shape_velocity_m_s;  // d/dt of position in the body frame
   std::vector<double> length_m;
   std::vector<int> cap_side;  // +1: the head's front cap, -1: the tail's back cap, 0: a segment's element
+  std::vector<int> segment;   // the segment each element belongs to (0: the head; caps to their segment)
 };
 
 class QuasiStaticSwimmer {

@@ -6,7 +6,8 @@
 //                     [--steps 32] [--cap-leading-share S | --no-cap-law] [--json FILE] [--series FILE] [--bench]
 //
 // Prints one JSON object per body (a JSON list with several --segments) with
-// the forward speed, wavelength, wave speed and wave efficiency; exit codes as
+// the forward speed, wavelength, wave speed and wave efficiency, and the
+// medium's force on each segment over the cycle; exit codes as
 // `scincus`: 0 done, 2 bad input, 1 internal error.
 #include <omp.h>
 
@@ -152,7 +153,22 @@ std::string json_of(const Case& c, const Args& a, const Medium& m) {
                 r.body_lengths_per_cycle, r.max_relative_force, r.max_relative_torque,
                 r.converged ? "true" : "false", m.has_caps ? "true" : "false", a.cap_leading_share,
                 r.solves, c.wall_s);
-  return buf;
+  // The per-segment forces (as sensor/segment_forces reports a DEM swim's),
+  // appended: a smooth body has hundreds.
+  std::string out(buf);
+  out.pop_back();
+  auto list = [&](const char* key, const std::vector<double>& v) {
+    out += std::string(", \"") + key + "\": [";
+    for (size_t i = 0; i < v.size(); ++i) {
+      char num[32];
+      std::snprintf(num, sizeof num, "%s%.6g", i ? ", " : "", v[i]);
+      out += num;
+    }
+    out += "]";
+  };
+  list("segment_force_along_N", r.segment_force_along_N);
+  list("segment_force_across_abs_N", r.segment_force_across_abs_N);
+  return out + "}";
 }
 
 QuasiStaticSwimmer make(const Args& a, const Medium& m, int n, double beta0) {

@@ -154,3 +154,33 @@ TEST(CapLaw, BadCapsTablesAreBadInputNamingTheKey) {
   e = error_of("typo.yaml", plane + "caps:\n  psi_deg: [0, 90]\n  leading_f_par: [1, 0]\n");
   EXPECT_NE(e.find("caps.leading_f_par"), std::string::npos) << e;
 }
+
+TEST(CapLaw, APloughingHeadTakesTheAxialDragItsCapMeets) {
+  // Per-segment forces over the cycle (what sensor/segment_forces reports of
+  // a DEM swim). With one law on every element the travelling wave's forces
+  // are head-tail symmetric, segment j as segment N-1-j; a leading cap that
+  // ploughs puts the extra axial drag on the head, not on the tail.
+  const PlaneLaw law = rft::test::sample_granular_law();
+  ChainBody body;
+  WaveGait g;
+  g.amplitude_rad = calibrate_amplitude_rad(0.2, body.segments, 1.0);
+  const QsResult plain = QuasiStaticSwimmer(body, g, law).solve_cycle();
+  const int n = body.segments;
+  ASSERT_EQ(plain.segment_force_along_N.size(), static_cast<size_t>(n));
+  for (int j = 0; j < n; ++j) {
+    EXPECT_LT(plain.segment_force_along_N[j], 0.0) << j;  // drag along the body holds it back
+    EXPECT_GT(plain.segment_force_across_abs_N[j], 0.0) << j;
+    EXPECT_NEAR(plain.segment_force_along_N[j], plain.segment_force_along_N[n - 1 - j],
+                1e-6 * std::fabs(plain.segment_force_along_N[j]))
+        << j;
+    EXPECT_NEAR(plain.segment_force_across_abs_N[j], plain.segment_force_across_abs_N[n - 1 - j],
+                1e-6 * plain.segment_force_across_abs_N[j])
+        << j;
+  }
+  CapLaw c = cap_law_of(law);
+  for (double& f : c.leading_f_par_N_m) f *= 10.0;
+  const QsResult plough = QuasiStaticSwimmer(body, g, law, {}, c).solve_cycle();
+  EXPECT_LT(plough.segment_force_along_N[0], 1.5 * plain.segment_force_along_N[0]);
+  EXPECT_NEAR(plough.segment_force_along_N[n - 1], plain.segment_force_along_N[n - 1],
+              0.5 * std::fabs(plain.segment_force_along_N[n - 1]));
+}
