@@ -187,10 +187,16 @@ TEST_F(LuaScripts, LuaGait) {
 TEST_F(LuaScripts, ImpactSweepOnATinyBed) {
   CommandResult r = run("impact_sweep",
                         "--values 1,2 --set bed_length_pd=14 --set bed_width_pd=14 --set fill_pd=5 "
-                        "--set duration_s=0.004");
+                        "--set duration_s=0.004 --jobs 2 --threads 2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_outputs("impact_sweep", {"impact_peak.png", "impact_depth.png", "impact_acceleration.png"},
                  "impact_sweep.csv", 2);
+  // --threads reached each run (the bed reports its thread count; two jobs
+  // on two cores would otherwise get one thread each).
+  for (const char* run : {"run_001", "run_002"}) {
+    const std::string summary = read_text(dir + "/out/impact_sweep/runs/" + std::string(run) + "/summary.json");
+    EXPECT_EQ(scincus::test::json_number(summary, "dem_threads"), 2.0) << run;
+  }
 }
 
 TEST_F(LuaScripts, UnknownArgumentIsAScriptError) {
