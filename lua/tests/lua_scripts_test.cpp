@@ -187,7 +187,7 @@ TEST_F(LuaScripts, LuaGait) {
 TEST_F(LuaScripts, ImpactSweepOnATinyBed) {
   CommandResult r = run("impact_sweep",
                         "--values 1,2 --set bed_length_pd=14 --set bed_width_pd=14 --set fill_pd=5 "
-                        "--set duration_s=0.004 --jobs 2 --threads 2");
+                        "--set duration_s=0.004 --set contacts.dem.particles_per_thread=1 --jobs 2 --threads 2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_outputs("impact_sweep", {"impact_peak.png", "impact_depth.png", "impact_acceleration.png"},
                  "impact_sweep.csv", 2);
