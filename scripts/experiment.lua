@@ -67,8 +67,8 @@ function M.parse(spec)
     elseif k == "--quiet" then
       o.quiet = true
     elseif k == "--help" or k == "-h" then
-      print("usage: scincus script " .. spec.name .. ".lua [--full] [--out DIR] [--jobs N] [--threads N] [--set KEY=VALUE]..."
-            .. " [--values A,B,...] [--scenes F1,F2,...] [--quiet]")
+      print("usage: scincus script " .. spec.name .. ".lua [--full] [--out DIR] [--jobs N] [--threads N]"
+            .. " [--set KEY=VALUE]... [--values A,B,...] [--scenes F1,F2,...] [--quiet]")
       print("  --values: " .. (spec.usage or "the swept values"))
       for name, doc in pairs(spec.options or {}) do print("  --" .. name .. ": " .. doc) end
       if os.exit then os.exit(0) end  -- (a sandbox has no os.exit)

@@ -23,8 +23,10 @@ Eigen::Vector2d CapLaw::force(const Eigen::Vector2d& v, const Eigen::Vector2d& o
   const Eigen::Vector2d n(-t.y(), t.x());
   const double c = v.dot(t) / speed, s = v.dot(n) / speed;
   const Eigen::Vector3d f = table_at(std::atan2(std::abs(s), std::abs(c)));
-  // The cap leads when it moves out of the body; at psi = 90 deg the table's
-  // axial forces are the measured ~0 and the sign is moot.
+  // The cap leads when it moves out of the body. Broadside (c = 0) the
+  // leading row applies; there the DEM's tables squeeze both caps inward
+  // (leading F_par > 0, trailing < 0), so the force changes by their
+  // difference only as c changes sign.
   const double fp = c >= 0 ? f.x() : -f.y();
   const double fn = f.z() * (s >= 0 ? 1.0 : -1.0);
   return -speed_ramp(speed, reg) * (fp * t + fn * n);
