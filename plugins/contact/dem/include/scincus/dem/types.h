@@ -89,7 +89,7 @@ struct BodyLoad {
 /// A World service (World::find_service<dem::BodyLoadsView>()): the bed's
 /// loads on the World bodies in the last step, (*loads)[k] on body (*handles)[k].
 struct BodyLoadsView {
-  static constexpr const char* kServiceName = "scincus.dem.BodyLoadsView/1";
+  static constexpr const char* kServiceName = "scincus.dem.BodyLoadsView/2";  // 2: BodyLoad::front_end_force
   const std::vector<BodyLoad>* loads = nullptr;
   const std::vector<BodyHandle>* handles = nullptr;
   const BodyLoad* find(BodyHandle h) const {
@@ -246,9 +246,10 @@ class EngineBase {
 /// plugin calls make_engine. Implement it with LawPluginT<Law> (engine.h).
 class LawPlugin : public PluginBase {
  public:
-  // Bump when EngineBase/BedView/BodyState/EngineStats/EngineConfig change (5: particle_contacts; 6: phase
-  // wall times; 7: sleeping particles; 8: EngineConfig::slip_at_full_radius).
-  static constexpr int kAbi = 8;
+  // Bump when EngineBase/BedView/BodyState/BodyLoad/EngineStats/EngineConfig change (5: particle_contacts;
+  // 6: phase wall times; 7: sleeping particles; 8: EngineConfig::slip_at_full_radius; 9:
+  // BodyLoad::front_end_force).
+  static constexpr int kAbi = 9;
   virtual int abi() const { return kAbi; }
   virtual std::unique_ptr<EngineBase> make_engine(const EngineConfig& config) const = 0;
   virtual std::string description() const = 0;
