@@ -26,18 +26,25 @@ rft::PlaneLaw synthetic() {  // media/synthetic_test.yaml
   return l;
 }
 std::string scene(const std::string& name) { return source_path("scenes/" + name); }
+
+// The rod of rod_drag_rft.yaml dragged through `medium` (a source path) at
+// psi: the run's summary.json text ("" and a test failure if it failed).
+std::string drag_rod(const std::string& dir, const std::string& medium, double psi) {
+  const std::string out = dir + "/psi" + std::to_string(static_cast<int>(psi));
+  CommandResult r = run_scincus("run " + scene("rod_drag_rft.yaml") + " --quiet --out " + out +
+                                " --set contacts.rft.medium=" + source_path(medium) +
+                                " --set psi_deg=" + std::to_string(psi));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return r.exit_code == 0 ? read_text(out + "/summary.json") : std::string();
+}
 }  // namespace
 
 TEST(RftRodDrag, RecoversTheMediumsOwnLaw) {
   const rft::PlaneLaw law = synthetic();
   const std::string dir = make_temp_dir("rft_rod");
   for (double psi : {0.0, 30.0, 60.0, 90.0}) {
-    const std::string out = dir + "/psi" + std::to_string(static_cast<int>(psi));
-    CommandResult r = run_scincus("run " + scene("rod_drag_rft.yaml") + " --quiet --out " + out +
-                                  " --set contacts.rft.medium=" + source_path("media/synthetic_test.yaml") +
-                                  " --set psi_deg=" + std::to_string(psi));
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    const std::string s = read_text(out + "/summary.json");
+    const std::string s = drag_rod(dir, "media/synthetic_test.yaml", psi);
+    if (s.empty()) return;
     const double psi_rad = psi * kPi / 180.0;
     EXPECT_NEAR(json_number(s, "drag_psi_deg"), psi, 1e-6);
     EXPECT_NEAR(json_number(s, "drag_par_N_m"), law.f_par(psi_rad), 1e-6 * law.max_force_N_m()) << psi;
@@ -124,12 +131,8 @@ TEST(RftRodDrag, FreeCapsTakeTheMediumsCapsLaw) {
   const double straight_m = 0.48 / 7, cap_m = 0.014, rod_m = straight_m + 2 * cap_m;
   const std::string dir = make_temp_dir("rft_caps_rod");
   for (double psi : {15.0, 30.0, 60.0}) {
-    const std::string out = dir + "/psi" + std::to_string(static_cast<int>(psi));
-    CommandResult r = run_scincus("run " + scene("rod_drag_rft.yaml") + " --quiet --out " + out +
-                                  " --set contacts.rft.medium=" + source_path("media/study_beads_segment_rft.yaml") +
-                                  " --set psi_deg=" + std::to_string(psi));
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    const std::string s = read_text(out + "/summary.json");
+    const std::string s = drag_rod(dir, "media/study_beads_segment_rft.yaml", psi);
+    if (s.empty()) return;
     const double psi_rad = psi * kPi / 180.0;
     const Eigen::Vector3d cap = m.caps.table_at(psi_rad);
     const double par = (m.plane.f_par(psi_rad) * straight_m + (cap.x() + cap.y()) * cap_m) / rod_m;
