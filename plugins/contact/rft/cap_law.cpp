@@ -17,19 +17,16 @@ Eigen::Vector3d CapLaw::table_at(double psi_rad) const {
 }
 
 Eigen::Vector2d CapLaw::force(const Eigen::Vector2d& v, const Eigen::Vector2d& outward, double reg) const {
-  const double speed = v.norm();
-  if (!(speed > 0) || empty()) return Eigen::Vector2d::Zero();
-  const Eigen::Vector2d t = outward.normalized();
-  const Eigen::Vector2d n(-t.y(), t.x());
-  const double c = v.dot(t) / speed, s = v.dot(n) / speed;
-  const Eigen::Vector3d f = table_at(std::atan2(std::abs(s), std::abs(c)));
+  const AxisMotion m = axis_motion(v, outward);
+  if (!(m.speed > 0) || empty()) return Eigen::Vector2d::Zero();
+  const Eigen::Vector3d f = table_at(m.psi);
   // The cap leads when it moves out of the body. Broadside (c = 0) the
   // leading row applies; there the DEM's tables squeeze both caps inward
   // (leading F_par > 0, trailing < 0), so the force changes by their
   // difference only as c changes sign.
-  const double fp = c >= 0 ? f.x() : -f.y();
-  const double fn = f.z() * (s >= 0 ? 1.0 : -1.0);
-  return -speed_ramp(speed, reg) * (fp * t + fn * n);
+  const double fp = m.c >= 0 ? f.x() : -f.y();
+  const double fn = f.z() * (m.s >= 0 ? 1.0 : -1.0);
+  return -speed_ramp(m.speed, reg) * (fp * m.t + fn * m.n);
 }
 
 void CapLaw::split_axial(double share) {

@@ -193,10 +193,17 @@ QsInstant QuasiStaticSwimmer::solve_instant(double t, const Eigen::Vector3d& gue
   out.net_force_N = Eigen::Vector2d(load.x(), load.y()).norm();
   out.net_torque_N_m = std::abs(load.z());
   double scale = 0.0;
+  out.segment_force_along_N.assign(body_.segments, 0.0);
+  out.segment_force_across_N.assign(body_.segments, 0.0);
   for (size_t i = 0; i < e.position_m.size(); ++i) {
     const Eigen::Vector2d& rr = e.position_m[i];
     const Eigen::Vector2d v = q.head<2>() + q.z() * Eigen::Vector2d(-rr.y(), rr.x()) + e.shape_velocity_m_s[i];
-    scale += element_force(e, i, v).norm() * e.length_m[i];
+    const Eigen::Vector2d f = element_force(e, i, v) * e.length_m[i];
+    scale += f.norm();
+    // A segment's caps share its axis.
+    const Eigen::Vector2d& t = e.axis[i];
+    out.segment_force_along_N[e.segment[i]] += f.dot(t);
+    out.segment_force_across_N[e.segment[i]] += f.dot(Eigen::Vector2d(-t.y(), t.x()));
   }
   out.drag_scale_N = scale;
   return out;
@@ -267,25 +274,11 @@ QsResult QuasiStaticSwimmer::solve_cycle() const {
   const int n = body_.segments;
   res.segment_force_along_N.assign(n, 0.0);
   res.segment_force_across_abs_N.assign(n, 0.0);
-  std::vector<Eigen::Vector2d> on_segment(n);
-  for (int k = 0; k < 2 * K; ++k) {
-    const QsInstant& q = nodes[k];
-    const BodyElements e = elements(q.t_s);
-    std::fill(on_segment.begin(), on_segment.end(), Eigen::Vector2d::Zero());
-    std::vector<Eigen::Vector2d> axis(n, Eigen::Vector2d::Zero());
-    for (size_t i = 0; i < e.position_m.size(); ++i) {
-      const Eigen::Vector2d& r = e.position_m[i];
-      const Eigen::Vector2d v =
-          q.velocity_m_s + q.angular_velocity_rad_s * Eigen::Vector2d(-r.y(), r.x()) + e.shape_velocity_m_s[i];
-      on_segment[e.segment[i]] += element_force(e, i, v) * e.length_m[i];
-      if (e.cap_side[i] == 0) axis[e.segment[i]] = e.axis[i];
-    }
+  for (int k = 0; k < 2 * K; ++k)
     for (int j = 0; j < n; ++j) {
-      const Eigen::Vector2d across(-axis[j].y(), axis[j].x());
-      res.segment_force_along_N[j] += on_segment[j].dot(axis[j]) / (2 * K);
-      res.segment_force_across_abs_N[j] += std::abs(on_segment[j].dot(across)) / (2 * K);
+      res.segment_force_along_N[j] += nodes[k].segment_force_along_N[j] / (2 * K);
+      res.segment_force_across_abs_N[j] += std::abs(nodes[k].segment_force_across_N[j]) / (2 * K);
     }
-  }
   res.instants = std::move(nodes);
   return res;
 }

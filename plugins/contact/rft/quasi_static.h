@@ -55,6 +55,9 @@ struct QsInstant {
   double net_force_N = 0.0;     // |F| left at the solution
   double net_torque_N_m = 0.0;  // |T| about the centre of mass left at the solution
   double drag_scale_N = 0.0;    // sum over elements of |f| dl: what "zero" is measured against
+  // The medium's force on each segment (head first; its caps included) along
+  // its axis (positive toward the head) and across it (positive to its left).
+  std::vector<double> segment_force_along_N, segment_force_across_N;
   int iterations = 0;
   bool converged = false;
 };

@@ -25,18 +25,26 @@ double PlaneLaw::f_perp(double psi) const {
   return C_S_N_m * sin_beta0 + C_F_N_m * s;
 }
 
+AxisMotion axis_motion(const Eigen::Vector2d& v, const Eigen::Vector2d& axis) {
+  AxisMotion m;
+  m.t = axis.normalized();
+  m.n = Eigen::Vector2d(-m.t.y(), m.t.x());
+  m.speed = v.norm();
+  if (!(m.speed > 0)) return m;
+  m.c = v.dot(m.t) / m.speed;
+  m.s = v.dot(m.n) / m.speed;
+  m.psi = std::atan2(std::abs(m.s), std::abs(m.c));
+  return m;
+}
+
 Eigen::Vector2d PlaneLaw::force(const Eigen::Vector2d& v, const Eigen::Vector2d& axis, double reg) const {
-  const double speed = v.norm();
-  if (!(speed > 0)) return Eigen::Vector2d::Zero();
-  const Eigen::Vector2d t = axis.normalized();
-  const Eigen::Vector2d n(-t.y(), t.x());
-  const double c = v.dot(t) / speed, s = v.dot(n) / speed;
-  const double psi = std::atan2(std::abs(s), std::abs(c));
+  const AxisMotion m = axis_motion(v, axis);
+  if (!(m.speed > 0)) return Eigen::Vector2d::Zero();
   // Each component opposes the velocity's component along its direction; at
   // psi = 90 deg F_par = 0 and at psi = 0 F_perp = 0, so the signs never jump.
-  const double fp = f_par(psi) * (c >= 0 ? 1.0 : -1.0);
-  const double fn = f_perp(psi) * (s >= 0 ? 1.0 : -1.0);
-  return -speed_ramp(speed, reg) * (fp * t + fn * n);
+  const double fp = f_par(m.psi) * (m.c >= 0 ? 1.0 : -1.0);
+  const double fn = f_perp(m.psi) * (m.s >= 0 ? 1.0 : -1.0);
+  return -speed_ramp(m.speed, reg) * (fp * m.t + fn * m.n);
 }
 
 double PlaneLaw::max_force_N_m() const {

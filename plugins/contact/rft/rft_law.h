@@ -56,6 +56,15 @@
 
 namespace scincus::rft {
 
+/// A velocity in the plane against an element's axis: the unit axis t, its
+/// normal n (z x t), the speed, the direction cosines c = v.t/|v| and
+/// s = v.n/|v|, and psi = atan(|s| / |c|) in [0, pi/2]. (speed 0: c = s = 0.)
+struct AxisMotion {
+  Eigen::Vector2d t, n;
+  double speed = 0.0, c = 0.0, s = 0.0, psi = 0.0;
+};
+AxisMotion axis_motion(const Eigen::Vector2d& velocity, const Eigen::Vector2d& axis);
+
 /// In-plane law, Maladen et al. (2009) fit form. Per unit length (N/m).
 struct PlaneLaw {
   double C_S_N_m = 0.0;
