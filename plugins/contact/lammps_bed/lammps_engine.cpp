@@ -373,13 +373,7 @@ void LammpsEngine::couple_step(long long step, int nlocal) {
       const double Fb[3] = {-Fc[0], -Fc[1], -Fc[2]};
       double Tb[3];
       dem::detail::cross(cp.rb, Fb, Tb);
-      for (int k = 0; k < 3; ++k) { load.force[k] += Fb[k]; load.torque[k] += Tb[k]; }
-      if (B.shape == 2 && std::fabs(cp.pl[0]) > 0.5 * B.length) {
-        for (int k = 0; k < 3; ++k) load.end_force[k] += Fb[k];
-        if (cp.pl[0] > 0)
-          for (int k = 0; k < 3; ++k) load.front_end_force[k] += Fb[k];
-      }
-      ++load.contacts;
+      load.add_contact(B, cp.pl[0], Fb, Tb);
     }
     // symplectic Euler, as the dem engine: v, w from the forces at x, then x from the new v
     const double mass = rho43pi * r * r * r;

@@ -1644,13 +1644,7 @@ class Engine final : public EngineBase {
             const double Fb[3] = {-F[0], -F[1], -F[2]};
             double Tb[3];
             detail::cross(rb, Fb, Tb);
-            for (int k = 0; k < 3; ++k) { load.force[k] += Fb[k]; load.torque[k] += Tb[k]; }
-            if (b.shape == 2 && std::fabs(pl[0]) > 0.5 * b.length) {
-              for (int k = 0; k < 3; ++k) load.end_force[k] += Fb[k];
-              if (pl[0] > 0)
-                for (int k = 0; k < 3; ++k) load.front_end_force[k] += Fb[k];
-            }
-            ++load.contacts;
+            load.add_contact(b, pl[0], Fb, Tb);
           }
         }
       if (history_) {

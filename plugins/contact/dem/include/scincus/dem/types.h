@@ -84,6 +84,19 @@ struct BodyLoad {
   // The part of `end_force` on the cap at the body's +x end (a chain's head
   // front): with it, which cap of a lone rod ploughs and which trails.
   double front_end_force[3] = {0, 0, 0};
+
+  // One contact's force Fb and torque Tb on body b, at the body-frame axial
+  // coordinate x_body_m of its contact point (a segment prism's caps lie
+  // beyond half its length, the front one on +x).
+  void add_contact(const BodyState& b, double x_body_m, const double Fb[3], const double Tb[3]) {
+    for (int k = 0; k < 3; ++k) { force[k] += Fb[k]; torque[k] += Tb[k]; }
+    if (b.shape == 2 && std::fabs(x_body_m) > 0.5 * b.length) {
+      for (int k = 0; k < 3; ++k) end_force[k] += Fb[k];
+      if (x_body_m > 0)
+        for (int k = 0; k < 3; ++k) front_end_force[k] += Fb[k];
+    }
+    ++contacts;
+  }
 };
 
 /// A World service (World::find_service<dem::BodyLoadsView>()): the bed's
