@@ -9,7 +9,7 @@
 --
 --   scincus script scripts/rft_calibrate.lua [--full] [--values 0,15,30,45,60,75,90]
 --       [--source dem|rft|surface] [--drag rod|straight] [--medium FILE] [--medium-out FILE] [--name NAME]
---       [--out DIR] [--jobs N]
+--       [--out DIR] [--jobs N] [--refit DIR]
 --
 -- --drag rod (default): the lone rod's drag per unit of its RFT length (the
 --   straight part plus its two end caps). --drag straight (DEM only): the
@@ -27,6 +27,11 @@
 --   (a consistency check of the whole chain).
 -- --source surface: the rod in the 3D RFT of --medium (default
 --   media/generic_li2013.yaml): the in-plane law the 3D RFT implies.
+-- --refit DIR: no drag is run; the fit is made from an earlier call's runs
+--   (DIR/runs_<source>/run_NNN, in --values order, each checked to have been
+--   dragged at its angle), e.g. to refit with another --drag.
+-- --set KEY=VALUE goes to every drag; the 3D-RFT runs for zeta take the keys
+--   their scene has (rod_drag_rft.yaml) and leave the DEM bed's own.
 -- Writes <out>/rft_calibrate.csv, <out>/rft_calibrate.png and the medium file
 -- (--medium-out, default <out>/rft_medium.yaml).
 local X = require("experiment")
@@ -39,7 +44,8 @@ local o = X.parse{name = "rft_calibrate", values = {0, 15, 30, 45, 60, 75, 90},
                              ["medium-out"] = "medium file to write (default <out>/rft_medium.yaml)",
                              name = "name of the medium written (default study_beads)",
                              ["add-csv"] = "earlier rft_calibrate.csv whose angles join the fit (angles not run now)",
-                             drag = "rod (default: the lone rod, end caps included) or straight (its straight part, DEM)"}}
+                             drag = "rod (default: the lone rod, end caps included) or straight (its straight part, DEM)",
+                             refit = "earlier output folder whose runs are fitted instead of running the drags"}}
 local source = o.extra.source or "dem"
 if source ~= "dem" and source ~= "rft" and source ~= "surface" then
   error("--source must be dem, rft or surface, got '" .. source .. "'", 0)
@@ -74,9 +80,44 @@ end
 -- Depth of the rod's centre below the surface: what the coefficients refer to.
 local reference_depth = param(scene, "top_depth_m") + 0.5 * param(scene, "height_m")
 
+-- The 3D-RFT rod for zeta, loaded before any drag runs so that a bad --set
+-- fails now: it takes the --set keys its scene has, the DEM bed's are not its.
+local function load_zeta_scene()
+  local s3 = scincus.load(rft_scene_file)
+  for _, kv in ipairs(o.sets) do
+    local ok = pcall(function() return s3:get(kv[1]) end)
+    if ok then s3:set(kv[1], kv[2]) end
+  end
+  s3:set("contacts.rft.medium", "media/generic_li2013.yaml")
+  s3:set("contacts.rft.law", "surface")
+  for _, name in ipairs({"top_depth_m", "height_m", "speed_m_s", "travel_m"}) do
+    local ok, v = pcall(function() return scene:get(name) end)
+    if ok and tonumber(v) then s3:set(name, v) end
+  end
+  return s3
+end
+local zeta_scene = load_zeta_scene()
+
 local sets = {}
 for k, psi in ipairs(o.values) do sets[k] = {psi_deg = psi} end
-local results = X.sweep(scene, sets, o, "runs_" .. source)
+local results
+if o.extra.refit then
+  -- An earlier call's runs, one per angle in --values order.
+  results = {}
+  for k, set in ipairs(sets) do
+    local dir = string.format("%s/runs_%s/run_%03d", o.extra.refit, source, k)
+    local ok, summary = pcall(scincus.read_json, dir .. "/summary.json")
+    if not ok then error("--refit: " .. dir .. ": no summary.json (" .. tostring(summary) .. ")", 0) end
+    local psi = tonumber(summary.drag_psi_deg)
+    if not psi or math.abs(psi - set.psi_deg) > 0.01 then
+      error(string.format("--refit: %s was dragged at psi %s deg, --values says %g", dir,
+                          psi and string.format("%g", psi) or "(none)", set.psi_deg), 0)
+    end
+    results[k] = {summary = summary, status = "ok"}
+  end
+else
+  results = X.sweep(scene, sets, o, "runs_" .. source)
+end
 
 local rows, data = {}, {psi_deg = {}, f_par = {}, f_perp = {}}
 for k, r in ipairs(results) do
@@ -141,13 +182,7 @@ end
 -- zeta: the 3D RFT (generic, zeta = 1) for the same rod, same angles.
 local zeta, zeta_note = nil, nil
 do
-  local s3 = X.load(rft_scene_file, o)
-  s3:set("contacts.rft.medium", "media/generic_li2013.yaml")
-  s3:set("contacts.rft.law", "surface")
-  for _, name in ipairs({"top_depth_m", "height_m", "speed_m_s", "travel_m"}) do
-    local ok, v = pcall(function() return scene:get(name) end)
-    if ok and tonumber(v) then s3:set(name, v) end
-  end
+  local s3 = zeta_scene
   local r3 = X.sweep(s3, sets, o, "runs_surface_zeta1")
   local num_, den = 0, 0
   for k, r in ipairs(r3) do
@@ -191,6 +226,7 @@ if drag == "straight" then
   end
 end
 
+local travel_ok, travel_m = pcall(function() return scene:get("travel_m") end)
 local medium_out = o.extra["medium-out"] or (o.out .. "/rft_medium.yaml")
 local what = source == "dem" and ("DEM drag" .. (drag == "straight" and " of the straight part" or "") .. ", "
                                   .. scene_file:match("([^/]+)$"))
@@ -199,8 +235,9 @@ F.write_medium(medium_out, {
   name = o.extra.name or "study_beads",
   description = "in-plane RFT law fitted to the " .. what .. " by scripts/rft_calibrate.lua",
   comments = {"Written by scripts/rft_calibrate.lua (" .. os.date("!%Y-%m-%d %H:%M UTC") .. ") from " .. what .. ".",
-              string.format("Rod: %s; centre %.4g m below the surface; speed %s m/s.",
-                            "one robot segment (scenes/rod_drag*.yaml)", reference_depth, scene:get("speed_m_s"))},
+              string.format("Rod: %s; centre %.4g m below the surface; speed %s m/s; dragged %s m.",
+                            "one robot segment (scenes/rod_drag*.yaml)", reference_depth, scene:get("speed_m_s"),
+                            travel_ok and tostring(travel_m) or "(the scene's duration times the speed)")},
   plane = {C_S = fit.C_S, C_F = fit.C_F, C_L = fit.C_L, gamma = fit.gamma, reference_depth_m = reference_depth,
            rms = fit.rms, source = what .. "; fit form of Maladen et al. (2009)"},
   surface = zeta and {zeta = zeta, source = zeta_note} or nil,

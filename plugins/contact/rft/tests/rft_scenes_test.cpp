@@ -85,6 +85,17 @@ TEST(RftCalibrate, FitRecoversSyntheticCoefficients) {
                                     " --set contacts.rft.medium=" + out + "/rft_medium.yaml --set psi_deg=45");
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_NEAR(json_number(read_text(out + "/check/summary.json"), "drag_perp_N_m"), synthetic().f_perp(kPi / 4), 1e-2);
+
+  // --refit fits the same runs again without dragging: the same law; a run
+  // dragged at another angle than --values names is refused, naming it.
+  const std::string base = "script " + source_path("scripts/rft_calibrate.lua") + " --source rft --medium " +
+                           source_path("media/synthetic_test.yaml") + " --quiet --refit " + out;
+  CommandResult refit = run_scincus(base + " --values 0,20,45,70,90 --out " + out + "/refit");
+  ASSERT_EQ(refit.exit_code, 0) << refit.output;
+  EXPECT_EQ(read_text(out + "/refit/rft_medium.yaml").substr(m.find("format:")), m.substr(m.find("format:")));
+  CommandResult wrong = run_scincus(base + " --values 0,45,70,90 --out " + out + "/wrong");
+  EXPECT_NE(wrong.exit_code, 0);
+  EXPECT_NE(wrong.output.find("run_002 was dragged at psi 20 deg, --values says 45"), std::string::npos) << wrong.output;
 }
 
 TEST(RftSwim, DynamicAndQuasiStaticAgreeOnSpeed) {
@@ -140,7 +151,9 @@ TEST(RftRodDrag, FreeCapsTakeTheMediumsCapsLaw) {
     EXPECT_NEAR(json_number(s, "drag_par_N_m"), par, 1e-6 * m.plane.max_force_N_m()) << psi;
     EXPECT_NEAR(json_number(s, "drag_perp_N_m"), perp, 1e-6 * m.plane.max_force_N_m()) << psi;
     // and not the plane law alone: the caps' table is what the rod meets
-    if (psi == 15.0) EXPECT_GT(json_number(s, "drag_par_N_m"), 2 * m.plane.f_par(psi_rad));
+    if (psi == 15.0) {
+      EXPECT_GT(json_number(s, "drag_par_N_m"), 2 * m.plane.f_par(psi_rad));
+    }
   }
 }
 
