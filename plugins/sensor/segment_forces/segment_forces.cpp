@@ -22,6 +22,12 @@ class SegmentForces : public SensorPlugin {
       cols.push_back("along_N_" + std::to_string(s));
       cols.push_back("across_N_" + std::to_string(s));
     }
+    // the kinematics the forces go with: a drag law can be tried on them
+    for (size_t s = 1; s <= n; ++s) {
+      cols.push_back("v_along_m_s_" + std::to_string(s));
+      cols.push_back("v_across_m_s_" + std::to_string(s));
+      cols.push_back("yaw_rate_rad_s_" + std::to_string(s));
+    }
     series_ = world.open_series(instance_name, cols);
     sum_along_.assign(n, 0.0);
     sum_abs_across_.assign(n, 0.0);
@@ -36,7 +42,7 @@ class SegmentForces : public SensorPlugin {
     const bool in_window = window.cycles > 0 && window.contains(t);
     const bool due = clock_.due(t);
     if (!in_window && !due) return;
-    std::vector<double> row{t};
+    std::vector<double> row{t}, kinematics;
     for (size_t s = 0; s < robot.segments.size(); ++s) {
       const BodyHandle b = robot.segments[s];
       const Pose pose = world.body_pose(b);
@@ -49,6 +55,9 @@ class SegmentForces : public SensorPlugin {
       const double along = f.dot(axis), across = f.dot(side);
       row.push_back(along);
       row.push_back(across);
+      kinematics.push_back(v.dot(axis));
+      kinematics.push_back(v.dot(side));
+      kinematics.push_back(world.body_angular_velocity(b).z());
       if (in_window) {
         sum_along_[s] += along;
         sum_abs_across_[s] += std::fabs(across);
@@ -57,7 +66,10 @@ class SegmentForces : public SensorPlugin {
       }
     }
     if (in_window) ++count_;
-    if (due) series_.append(row);
+    if (due) {
+      row.insert(row.end(), kinematics.begin(), kinematics.end());
+      series_.append(row);
+    }
   }
 
   void finish(World& world) override {
@@ -115,6 +127,9 @@ SCINCUS_PLUGIN_LIBRARY(segment_forces) {
       series_column("t_s", "s", "simulated time"),
       series_column("along_N_<j>", "N", "force on segment j (1: head) along its axis, positive toward the head"),
       series_column("across_N_<j>", "N", "force on segment j across its axis (positive to its left)"),
+      series_column("v_along_m_s_<j>", "m/s", "velocity of segment j's centre along its axis (toward the head)"),
+      series_column("v_across_m_s_<j>", "m/s", "velocity of segment j's centre across its axis (to its left)"),
+      series_column("yaw_rate_rad_s_<j>", "rad/s", "segment j's angular velocity about the vertical"),
       summary_key("segment_force_along_N", "N",
                   "per segment, head first: mean force along the axis over the measured cycles (thrust > 0)"),
       summary_key("segment_force_across_abs_N", "N", "per segment, head first: mean magnitude of the force across it"),

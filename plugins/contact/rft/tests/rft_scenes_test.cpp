@@ -188,3 +188,44 @@ TEST(RftSolve, CommandPrintsThePrediction) {
   CommandResult bad = run_scincus("rft-solve --medium " + source_path("media/synthetic_test.yaml") + " --segments x");
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
 }
+
+TEST(RftOnSwim, TheLawOnTheSwimsOwnMotionIsTheForceThePluginApplied) {
+  // scripts/rft_on_swim.lua applies a medium's plane law to each interior
+  // segment's recorded motion (sensor/segment_forces' kinematics columns).
+  // On a swim in that medium, integrated explicitly (the applied force is
+  // then the law's at the recorded velocity), it must give back what the
+  // segments felt: the check of the tool that compares a DEM swim with a
+  // rod drag's law.
+  const std::string dir = make_temp_dir("rft_on_swim");
+  const std::string medium = source_path("media/study_beads_segment_long_rft.yaml");
+  write_text(dir + "/scene.yaml",
+             "name: rft_on_swim\n"
+             "world: {dt_s: 1.0e-5, duration_s: 1.0}\n"
+             "robot: {type: segmented, segments: 7, motion: fixed_depth, center_m: [0, 0, 0.0739]}\n"
+             "gait: {type: traveling_wave, frequency_hz: 2.0, A_over_lambda: 0.2}\n"
+             "contacts:\n"
+             "  rft: {medium: " + medium + ", law: plane, surface_z_m: 0.14088, integration: explicit}\n"
+             "sensors:\n"
+             "  swim_summary: {rate_hz: 1000}\n"
+             "  segment_forces: {rate_hz: 1000}\n");
+  const CommandResult r = run_scincus("run '" + dir + "/scene.yaml' --out '" + dir + "/run' --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const CommandResult c = run_scincus("script " + source_path("scripts/rft_on_swim.lua") + " '" + dir +
+                                      "/run' --medium " + medium + " --out '" + dir + "/check.json'");
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  const std::string j = read_text(dir + "/check.json");
+  const std::size_t total = j.find("\"total\"");
+  ASSERT_NE(total, std::string::npos) << j;
+  const std::string t = j.substr(total);
+  const double across = json_number(t, "across_abs_N"), law_across = json_number(t, "law_across_abs_N");
+  const double along = json_number(t, "along_N"), law_along = json_number(t, "law_along_N");
+  EXPECT_GT(across, 1.0) << t;   // the segments push sideways (N)
+  EXPECT_LT(along, -1.0) << t;   // and are dragged back
+  EXPECT_NEAR(law_across / across, 1.0, 2e-3) << t;
+  EXPECT_NEAR(law_along / along, 1.0, 2e-3) << t;
+  // a run without the kinematics columns is refused, naming what is missing
+  const CommandResult none = run_scincus("script " + source_path("scripts/rft_on_swim.lua") + " '" + dir +
+                                         "' --medium " + medium);
+  EXPECT_NE(none.exit_code, 0);
+  EXPECT_NE(none.output.find("summary.json"), std::string::npos) << none.output;
+}

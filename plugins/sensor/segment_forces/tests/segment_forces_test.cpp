@@ -36,17 +36,28 @@ TEST(SegmentForces, SummaryIsTheWindowAverageOfItsSeries) {
   ASSERT_EQ(across.size(), 7u);
   std::vector<std::string> names;
   const auto cols = read_csv_columns(dir + "/run/series/segment_forces.csv", &names);
-  ASSERT_EQ(names.size(), 15u);
+  ASSERT_EQ(names.size(), 36u);  // t, 7 x (along, across), 7 x (v_along, v_across, yaw rate)
+  const std::vector<double> speed_along = json_array(summary, "segment_speed_along_abs_m_s");
+  const std::vector<double> speed_across = json_array(summary, "segment_speed_across_abs_m_s");
+  ASSERT_EQ(speed_along.size(), 7u);
+  ASSERT_EQ(speed_across.size(), 7u);
   // measured window: after the start-up cycle, [1 s, 3 s]
   for (int s = 0; s < 7; ++s) {
-    double sa = 0, sx = 0;
+    ASSERT_EQ(names[15 + 3 * s], "v_along_m_s_" + std::to_string(s + 1));
+    double sa = 0, sx = 0, va = 0, vx = 0, yaw_abs = 0;
     int n = 0;
     for (std::size_t k = 0; k < cols[0].size(); ++k) {
       if (cols[0][k] < 1.0 - 1e-9 || cols[0][k] > 3.0 + 1e-9) continue;
       sa += cols[1 + 2 * s][k];
       sx += std::fabs(cols[2 + 2 * s][k]);
+      va += std::fabs(cols[15 + 3 * s][k]);
+      vx += std::fabs(cols[16 + 3 * s][k]);
+      yaw_abs += std::fabs(cols[17 + 3 * s][k]);
       ++n;
     }
+    EXPECT_NEAR(speed_along[s], va / n, 1e-6 * (1 + speed_along[s]));
+    EXPECT_NEAR(speed_across[s], vx / n, 1e-6 * (1 + speed_across[s]));
+    EXPECT_GT(yaw_abs / n, 0.1);  // the segments turn back and forth (rad/s)
     ASSERT_GT(n, 1900);
     EXPECT_NEAR(along[s], sa / n, 1e-6 * (1 + std::fabs(along[s])));
     EXPECT_NEAR(across[s], sx / n, 1e-6 * (1 + across[s]));
