@@ -156,7 +156,12 @@ if o.extra["add-csv"] then
     if psi and X.finite(par) and X.finite(perp) and not seen then
       local k = #data.psi_deg + 1
       data.psi_deg[k], data.f_par[k], data.f_perp[k] = psi, par, perp
-      rows[#rows + 1] = {psi_deg = psi, f_par_N_m = par, f_perp_N_m = perp, status = "from " .. o.extra["add-csv"]}
+      -- the caps' columns, when that file has them (an rft_calibrate.csv does)
+      local cap = function(name) return t[name] and tonumber(t[name][i]) or nil end
+      rows[#rows + 1] = {psi_deg = psi, f_par_N_m = par, f_perp_N_m = perp,
+                         leading_cap_par_N_m = cap("leading_cap_par_N_m"),
+                         trailing_cap_par_N_m = cap("trailing_cap_par_N_m"), cap_perp_N_m = cap("cap_perp_N_m"),
+                         status = "from " .. o.extra["add-csv"]}
       sets[#sets + 1] = {psi_deg = psi}
     end
   end

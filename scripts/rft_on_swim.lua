@@ -7,7 +7,7 @@
 -- steady speed and angle; this asks whether a swimming segment meets the same
 -- law at the same local speed and angle.
 --
---   scincus script scripts/rft_on_swim.lua RUN_DIR --medium FILE [--nodes K] [--out FILE.json]
+--   scincus script scripts/rft_on_swim.lua RUN_DIR --medium FILE [--nodes K] [--max-lag-s S] [--out FILE.json]
 --
 -- RUN_DIR: a run folder with summary.json, scene.resolved.yaml and
 --   series/segment_forces.csv (with the kinematics columns) and
@@ -17,13 +17,17 @@
 --   local velocity there is the centre's plus the yaw rate times the lever.
 -- Interior segments only: the head's front and the tail's back are the caps'
 -- law, not the straight part's. Prints, per segment, the mean force along
--- and the mean magnitude across, measured and from the law, and across all
--- interior segments the broadside force by the angle psi of the centre's
--- velocity to the axis; --out writes the same as JSON.
+-- and the mean magnitude across, measured and from the law; the lag (up to
+-- --max-lag-s, default 0.2 s) at which the law's force across best matches
+-- the measured one (its correlation there and at no lag, and the measured
+-- force's least-squares gain on the law's at that lag: a bed whose force
+-- builds up over some travel lags the law, which has no memory); and across
+-- all interior segments the force across by the angle psi of the centre's
+-- velocity to the axis. --out writes the same as JSON.
 local F = require("rft_fit")
 
 local a = scincus.args
-local run, medium_file, nodes, out_file = nil, nil, 16, nil
+local run, medium_file, nodes, out_file, max_lag_s = nil, nil, 16, nil, 0.2
 local i = 1
 while i <= #a do
   local k = a[i]
@@ -37,10 +41,14 @@ while i <= #a do
   elseif k == "--nodes" then
     nodes = math.tointeger(tonumber(value()))
     if not nodes or nodes < 1 then error("--nodes needs a positive integer", 0) end
+  elseif k == "--max-lag-s" then
+    max_lag_s = tonumber(value())
+    if not max_lag_s or max_lag_s < 0 then error("--max-lag-s needs a number >= 0", 0) end
   elseif k == "--out" then
     out_file = value()
   elseif k == "--help" or k == "-h" then
-    print("usage: scincus script scripts/rft_on_swim.lua RUN_DIR --medium FILE [--nodes K] [--out FILE.json]")
+    print("usage: scincus script scripts/rft_on_swim.lua RUN_DIR --medium FILE [--nodes K] [--max-lag-s S] "
+          .. "[--out FILE.json]")
     return
   elseif k:sub(1, 2) == "--" then
     error("unknown option " .. k, 0)
@@ -139,6 +147,27 @@ local function law_force(v_along, v_across, yaw_rate)
   return fa * depth_factor, fc * depth_factor
 end
 
+-- The lag (in samples, measured behind the law when > 0) at which the
+-- measured series best correlates with the law's, within +-max_lag samples.
+local function best_lag(measured, from_law, max_lag)
+  local function at(lag)
+    local num, m2, l2 = 0, 0, 0
+    for k = math.max(1, 1 + lag), math.min(#measured, #measured + lag) do
+      local a, b = measured[k], from_law[k - lag]
+      num, m2, l2 = num + a * b, m2 + a * a, l2 + b * b
+    end
+    if m2 <= 0 or l2 <= 0 then return 0, 0 end
+    return num / math.sqrt(m2 * l2), num / l2
+  end
+  local best, best_corr, best_gain = 0, at(0)
+  local corr0 = best_corr
+  for lag = -max_lag, max_lag do
+    local c, g = at(lag)
+    if c > best_corr then best, best_corr, best_gain = lag, c, g end
+  end
+  return best, best_corr, best_gain, corr0
+end
+
 local bins_deg = {0, 15, 30, 45, 60, 75, 90}
 local per_segment, by_psi = {}, {}
 for b = 1, #bins_deg - 1 do by_psi[b] = {count = 0, measured = 0, law = 0} end
@@ -148,12 +177,14 @@ for j = 2, n - 1 do
   local along, across = col("along_N"), col("across_N")
   local va, vc, w = col("v_along_m_s"), col("v_across_m_s"), col("yaw_rate_rad_s")
   local acc = {segment = j, samples = 0, along_N = 0, law_along_N = 0, across_abs_N = 0, law_across_abs_N = 0}
+  local measured_across, law_across, times = {}, {}, {}
   for k = 1, #series.t_s do
     local t = tonumber(series.t_s[k])
     if t >= t_from - 1e-9 and t <= t_end + 1e-9 then
       local fa, fc = law_force(tonumber(va[k]), tonumber(vc[k]), tonumber(w[k]))
       local ma, mc = tonumber(along[k]), tonumber(across[k])
       acc.samples = acc.samples + 1
+      measured_across[acc.samples], law_across[acc.samples], times[acc.samples] = mc, fc, t
       acc.along_N, acc.law_along_N = acc.along_N + ma, acc.law_along_N + fa
       acc.across_abs_N, acc.law_across_abs_N = acc.across_abs_N + math.abs(mc), acc.law_across_abs_N + math.abs(fc)
       local psi = math.deg(math.atan(math.abs(tonumber(vc[k])), math.abs(tonumber(va[k]))))
@@ -170,6 +201,10 @@ for j = 2, n - 1 do
   for _, key in ipairs({"along_N", "law_along_N", "across_abs_N", "law_across_abs_N"}) do
     acc[key] = acc[key] / acc.samples
   end
+  local sample_s = acc.samples > 1 and (times[acc.samples] - times[1]) / (acc.samples - 1) or 0
+  local max_lag = sample_s > 0 and math.floor(max_lag_s / sample_s + 0.5) or 0
+  local lag, corr, gain, corr0 = best_lag(measured_across, law_across, max_lag)
+  acc.lag_s, acc.correlation_at_lag, acc.gain_at_lag, acc.correlation_no_lag = lag * sample_s, corr, gain, corr0
   samples = acc.samples
   per_segment[#per_segment + 1] = acc
 end
@@ -185,10 +220,12 @@ print(string.format("%s: %d interior segments, %d samples each over t = %.4g..%.
                     nodes, straight_m, depth_factor,
                     depth_m and string.format(" (centre %.4g m deep, the law's %.4g m)", depth_m, reference_depth)
                       or " (depth not known: unscaled)"))
-print("segment  along_N  law_along_N  across_abs_N  law_across_abs_N  measured/law across")
+print("segment  along_N  law_along_N  across_abs_N  law_across_abs_N  measured/law across  "
+      .. "lag_s  corr(lag)  corr(0)  gain(lag)")
 for _, r in ipairs(per_segment) do
-  print(string.format("%7d  %7.4f  %11.4f  %12.4f  %16.4f  %8.3f", r.segment, r.along_N, r.law_along_N,
-                      r.across_abs_N, r.law_across_abs_N, r.across_abs_N / r.law_across_abs_N))
+  print(string.format("%7d  %7.4f  %11.4f  %12.4f  %16.4f  %19.3f  %5.3f  %9.3f  %7.3f  %9.3f", r.segment, r.along_N,
+                      r.law_along_N, r.across_abs_N, r.law_across_abs_N, r.across_abs_N / r.law_across_abs_N,
+                      r.lag_s, r.correlation_at_lag, r.correlation_no_lag, r.gain_at_lag))
 end
 print(string.format("  total  %7.4f  %11.4f  %12.4f  %16.4f  %8.3f", total.along_N, total.law_along_N,
                     total.across_abs_N, total.law_across_abs_N, total.across_abs_N / total.law_across_abs_N))
@@ -206,5 +243,6 @@ for b = 1, #bins_deg - 1 do
 end
 if out_file then
   scincus.write_json(out_file, {run = run, medium = medium_file, nodes = nodes, depth_factor = depth_factor,
+                                max_lag_s = max_lag_s,
                                 window_s = {t_from, t_end}, segments = per_segment, total = total, by_psi = bins})
 end

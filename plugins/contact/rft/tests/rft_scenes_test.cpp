@@ -223,6 +223,11 @@ TEST(RftOnSwim, TheLawOnTheSwimsOwnMotionIsTheForceThePluginApplied) {
   EXPECT_LT(along, -1.0) << t;   // and are dragged back
   EXPECT_NEAR(law_across / across, 1.0, 2e-3) << t;
   EXPECT_NEAR(law_along / along, 1.0, 2e-3) << t;
+  // no memory in the medium: the best match is at no lag, with gain 1
+  const std::string seg = j.substr(j.find("\"segments\""));
+  EXPECT_EQ(json_number(seg, "lag_s"), 0.0) << seg;
+  EXPECT_NEAR(json_number(seg, "gain_at_lag"), 1.0, 5e-3) << seg;
+  EXPECT_GT(json_number(seg, "correlation_at_lag"), 0.999) << seg;
   // a run without the kinematics columns is refused, naming what is missing
   const CommandResult none = run_scincus("script " + source_path("scripts/rft_on_swim.lua") + " '" + dir +
                                          "' --medium " + medium);
