@@ -42,8 +42,11 @@ class SegmentForces : public SensorPlugin {
     const bool in_window = window.cycles > 0 && window.contains(t);
     const bool due = clock_.due(t);
     if (!in_window && !due) return;
-    std::vector<double> row{t}, kinematics;
-    for (size_t s = 0; s < robot.segments.size(); ++s) {
+    // t, then (along, across) per segment, then (v_along, v_across, yaw rate) per segment
+    const size_t n = robot.segments.size();
+    row_.assign(1 + 5 * n, 0.0);
+    row_[0] = t;
+    for (size_t s = 0; s < n; ++s) {
       const BodyHandle b = robot.segments[s];
       const Pose pose = world.body_pose(b);
       // the segment's axis points to the head (+x of the body frame)
@@ -53,11 +56,12 @@ class SegmentForces : public SensorPlugin {
       const Vec3 side(-axis.y(), axis.x(), 0);
       const Vec3 f = world.body_applied_force(b), v = world.body_linear_velocity(b);
       const double along = f.dot(axis), across = f.dot(side);
-      row.push_back(along);
-      row.push_back(across);
-      kinematics.push_back(v.dot(axis));
-      kinematics.push_back(v.dot(side));
-      kinematics.push_back(world.body_angular_velocity(b).z());
+      row_[1 + 2 * s] = along;
+      row_[2 + 2 * s] = across;
+      double* kinematics = &row_[1 + 2 * n + 3 * s];
+      kinematics[0] = v.dot(axis);
+      kinematics[1] = v.dot(side);
+      kinematics[2] = world.body_angular_velocity(b).z();
       if (in_window) {
         sum_along_[s] += along;
         sum_abs_across_[s] += std::fabs(across);
@@ -66,10 +70,7 @@ class SegmentForces : public SensorPlugin {
       }
     }
     if (in_window) ++count_;
-    if (due) {
-      row.insert(row.end(), kinematics.begin(), kinematics.end());
-      series_.append(row);
-    }
+    if (due) series_.append(row_);
   }
 
   void finish(World& world) override {
@@ -110,6 +111,7 @@ class SegmentForces : public SensorPlugin {
   SampleClock clock_;
   Series series_;
   std::vector<double> sum_along_, sum_abs_across_, sum_along_speed_, sum_across_speed_;
+  std::vector<double> row_;  // one series row, kept between samples (no allocation per step)
   long long count_ = 0;
 };
 
