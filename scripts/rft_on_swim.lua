@@ -7,7 +7,8 @@
 -- steady speed and angle; this asks whether a swimming segment meets the same
 -- law at the same local speed and angle.
 --
---   scincus script scripts/rft_on_swim.lua RUN_DIR --medium FILE [--nodes K] [--max-lag-s S] [--out FILE.json]
+--   scincus script scripts/rft_on_swim.lua RUN_DIR --medium FILE [--nodes K] [--max-lag-s S]
+--     [--memory-m L1,L2,...] [--memory-s T1,T2,...] [--out FILE.json]
 --
 -- RUN_DIR: a run folder with summary.json, scene.resolved.yaml and
 --   series/segment_forces.csv (with the kinematics columns) and
@@ -23,11 +24,26 @@
 -- force's least-squares gain on the law's at that lag: a bed whose force
 -- builds up over some travel lags the law, which has no memory); and across
 -- all interior segments the force across by the angle psi of the centre's
--- velocity to the axis. --out writes the same as JSON.
+-- velocity to the axis. --memory-m and --memory-s try a law with memory:
+-- the law's force on each segment relaxed towards its local value over a
+-- travel L of the segment's centre (m) or over a time T (s), a first-order
+-- lag, dF = (F_law - F) (1 - exp(-ds / L)); for each L or T the measured force
+-- across against the relaxed law's, over all interior segments at no lag
+-- (correlation, gain, mean magnitudes). A bed whose force builds up over a
+-- distance keeps the same best L at another frequency; one with a time scale
+-- keeps T. --out writes the same as JSON.
 local F = require("rft_fit")
 
 local a = scincus.args
 local run, medium_file, nodes, out_file, max_lag_s = nil, nil, 16, nil, 0.2
+local memory = {}  -- {form = "distance" | "time", scale = L_m or T_s}
+local function parse_scales(k, text, form)
+  for word in text:gmatch("[^,]+") do
+    local v = tonumber(word)
+    if not v or v <= 0 then error(k .. ": " .. word .. " is not a positive number", 0) end
+    memory[#memory + 1] = {form = form, scale = v}
+  end
+end
 local i = 1
 while i <= #a do
   local k = a[i]
@@ -44,11 +60,15 @@ while i <= #a do
   elseif k == "--max-lag-s" then
     max_lag_s = tonumber(value())
     if not max_lag_s or max_lag_s < 0 then error("--max-lag-s needs a number >= 0", 0) end
+  elseif k == "--memory-m" then
+    parse_scales(k, value(), "distance")
+  elseif k == "--memory-s" then
+    parse_scales(k, value(), "time")
   elseif k == "--out" then
     out_file = value()
   elseif k == "--help" or k == "-h" then
     print("usage: scincus script scripts/rft_on_swim.lua RUN_DIR --medium FILE [--nodes K] [--max-lag-s S] "
-          .. "[--out FILE.json]")
+          .. "[--memory-m L1,L2,...] [--memory-s T1,T2,...] [--out FILE.json]")
     return
   elseif k:sub(1, 2) == "--" then
     error("unknown option " .. k, 0)
@@ -169,7 +189,7 @@ local function best_lag(measured, from_law, max_lag)
 end
 
 local bins_deg = {0, 15, 30, 45, 60, 75, 90}
-local per_segment, by_psi = {}, {}
+local per_segment, by_psi, series_of = {}, {}, {}
 for b = 1, #bins_deg - 1 do by_psi[b] = {count = 0, measured = 0, law = 0} end
 local samples = 0
 for j = 2, n - 1 do
@@ -177,7 +197,7 @@ for j = 2, n - 1 do
   local along, across = col("along_N"), col("across_N")
   local va, vc, w = col("v_along_m_s"), col("v_across_m_s"), col("yaw_rate_rad_s")
   local acc = {segment = j, samples = 0, along_N = 0, law_along_N = 0, across_abs_N = 0, law_across_abs_N = 0}
-  local measured_across, law_across, times = {}, {}, {}
+  local measured_across, law_across, times, speeds = {}, {}, {}, {}
   for k = 1, #series.t_s do
     local t = tonumber(series.t_s[k])
     if t >= t_from - 1e-9 and t <= t_end + 1e-9 then
@@ -185,6 +205,7 @@ for j = 2, n - 1 do
       local ma, mc = tonumber(along[k]), tonumber(across[k])
       acc.samples = acc.samples + 1
       measured_across[acc.samples], law_across[acc.samples], times[acc.samples] = mc, fc, t
+      speeds[acc.samples] = math.sqrt(tonumber(va[k]) ^ 2 + tonumber(vc[k]) ^ 2)
       acc.along_N, acc.law_along_N = acc.along_N + ma, acc.law_along_N + fa
       acc.across_abs_N, acc.law_across_abs_N = acc.across_abs_N + math.abs(mc), acc.law_across_abs_N + math.abs(fc)
       local psi = math.deg(math.atan(math.abs(tonumber(vc[k])), math.abs(tonumber(va[k]))))
@@ -207,6 +228,38 @@ for j = 2, n - 1 do
   acc.lag_s, acc.correlation_at_lag, acc.gain_at_lag, acc.correlation_no_lag = lag * sample_s, corr, gain, corr0
   samples = acc.samples
   per_segment[#per_segment + 1] = acc
+  series_of[#series_of + 1] = {measured = measured_across, law = law_across, times = times, speeds = speeds}
+end
+
+-- The law with memory: each segment's force across relaxed towards the law's
+-- over a travel (or a time), from the first sample of the window on (where it
+-- starts at the law's own value), pooled over the interior segments.
+local function relaxed(s, m)
+  local out, f = {}, s.law[1]
+  out[1] = f
+  for k = 2, #s.law do
+    local dt = s.times[k] - s.times[k - 1]
+    local step = m.form == "distance" and 0.5 * (s.speeds[k] + s.speeds[k - 1]) * dt or dt
+    f = f + (s.law[k] - f) * (1 - math.exp(-step / m.scale))
+    out[k] = f
+  end
+  return out
+end
+local memory_rows = {}
+for _, m in ipairs(memory) do
+  local num, m2, l2, mabs, labs, count = 0, 0, 0, 0, 0, 0
+  for _, s in ipairs(series_of) do
+    local law_m = relaxed(s, m)
+    for k = 1, #law_m do
+      local a, b = s.measured[k], law_m[k]
+      num, m2, l2 = num + a * b, m2 + a * a, l2 + b * b
+      mabs, labs, count = mabs + math.abs(a), labs + math.abs(b), count + 1
+    end
+  end
+  memory_rows[#memory_rows + 1] = {form = m.form, scale = m.scale,
+                                   correlation = (m2 > 0 and l2 > 0) and num / math.sqrt(m2 * l2) or 0,
+                                   gain = l2 > 0 and num / l2 or 0, across_abs_N = mabs / count,
+                                   law_across_abs_N = labs / count}
 end
 
 local total = {along_N = 0, law_along_N = 0, across_abs_N = 0, law_across_abs_N = 0}
@@ -241,8 +294,19 @@ for b = 1, #bins_deg - 1 do
   end
   bins[#bins + 1] = row
 end
+if #memory_rows > 0 then
+  print("law with memory (force across, all interior segments, no lag): relaxed over  correlation  gain  "
+        .. "|across| measured (N)  relaxed law (N)")
+  for _, r in ipairs(memory_rows) do
+    print(string.format("%27s  %11.3f  %4.3f  %21.4f  %15.4f",
+                        r.form == "distance" and string.format("%.4g m of travel", r.scale)
+                          or string.format("%.4g s", r.scale),
+                        r.correlation, r.gain, r.across_abs_N, r.law_across_abs_N))
+  end
+end
 if out_file then
   scincus.write_json(out_file, {run = run, medium = medium_file, nodes = nodes, depth_factor = depth_factor,
                                 max_lag_s = max_lag_s,
-                                window_s = {t_from, t_end}, segments = per_segment, total = total, by_psi = bins})
+                                window_s = {t_from, t_end}, segments = per_segment, total = total, by_psi = bins,
+                                memory = memory_rows})
 end

@@ -48,16 +48,21 @@ WorldSettings settings_from(const ParamSet& w) {
 }
 
 // The run's progress: simulated time, percent, ETA and particle-steps/s, in
-// place on a terminal and as a heartbeat line in a log (scincus/log.h).
+// place on a terminal and as a heartbeat line in a log (scincus/log.h). The
+// ETA and the rate count from where this process started (a resumed run's
+// checkpoint), not from t = 0.
 class RunProgress {
  public:
-  explicit RunProgress(double duration_s) : duration_s_(duration_s) {}
+  RunProgress(double duration_s, double start_t_s, long long start_particle_steps)
+      : duration_s_(duration_s), start_t_s_(start_t_s), start_particle_steps_(start_particle_steps) {}
   void update(double t_s, long long particle_steps, bool final = false) {
     line_.update(
         [&] {
           const double wall_s = line_.elapsed_s();
           const double frac = duration_s_ > 0 ? t_s / duration_s_ : 1.0;
-          const double eta_s = frac > 0 ? wall_s * (1 - frac) / frac : NAN;
+          const double done_s = t_s - start_t_s_, left_s = duration_s_ - t_s;
+          const double eta_s = done_s > 0 ? wall_s * left_s / done_s : NAN;
+          particle_steps -= start_particle_steps_;
           char text[192];
           int n = std::snprintf(text, sizeof text, "t = %.4g / %.4g s  %5.1f%%  ETA %s", t_s, duration_s_,
                                 100 * frac, format_duration_s(eta_s).c_str());
@@ -69,7 +74,8 @@ class RunProgress {
   }
 
  private:
-  double duration_s_;
+  double duration_s_, start_t_s_;
+  long long start_particle_steps_;
   ProgressLine line_{"scincus"};
 };
 
@@ -242,8 +248,10 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
   }
 
   const long long steps = static_cast<long long>(std::llround(settings.duration_s / settings.dt_s));
+  const long long first_step = world.step_index();  // a resumed run's throughput counts its own steps
   std::unique_ptr<RunProgress> progress;
-  if (options.progress && !options.quiet) progress = std::make_unique<RunProgress>(settings.duration_s);
+  if (options.progress && !options.quiet)
+    progress = std::make_unique<RunProgress>(settings.duration_s, world.time_s(), particles * first_step);
   const std::vector<JointHandle>& actuated = world.actuated_joints();
   std::vector<double> angles(actuated.size(), 0.0);
   std::string failure;
@@ -343,7 +351,7 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
   summary.set("multibody_wall_s", multibody_wall_s);
   summary.set("sensors_wall_s", sensors_wall_s);
   if (particles > 0 && wall_s > 0)
-    summary.set("particle_steps_per_s", static_cast<double>(particles) * world.step_index() / wall_s);
+    summary.set("particle_steps_per_s", static_cast<double>(particles) * (world.step_index() - first_step) / wall_s);
   if (!failure.empty()) summary.set("error", failure);
   write_summary();
   if (!failure.empty()) throw SimulationError(failure);

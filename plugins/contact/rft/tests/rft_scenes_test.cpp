@@ -211,7 +211,8 @@ TEST(RftOnSwim, TheLawOnTheSwimsOwnMotionIsTheForceThePluginApplied) {
   const CommandResult r = run_scincus("run '" + dir + "/scene.yaml' --out '" + dir + "/run' --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const CommandResult c = run_scincus("script " + source_path("scripts/rft_on_swim.lua") + " '" + dir +
-                                      "/run' --medium " + medium + " --out '" + dir + "/check.json'");
+                                      "/run' --medium " + medium + " --memory-m 1e-5,0.05 --out '" + dir +
+                                      "/check.json'");
   ASSERT_EQ(c.exit_code, 0) << c.output;
   const std::string j = read_text(dir + "/check.json");
   const std::size_t total = j.find("\"total\"");
@@ -228,6 +229,17 @@ TEST(RftOnSwim, TheLawOnTheSwimsOwnMotionIsTheForceThePluginApplied) {
   EXPECT_EQ(json_number(seg, "lag_s"), 0.0) << seg;
   EXPECT_NEAR(json_number(seg, "gain_at_lag"), 1.0, 5e-3) << seg;
   EXPECT_GT(json_number(seg, "correlation_at_lag"), 0.999) << seg;
+  // the law with memory: relaxed over 10 um of travel it is the law itself;
+  // over 5 cm (most of a segment's sweep) it lags and loses amplitude
+  const std::string memory = j.substr(j.find("\"memory\""));
+  const std::size_t second = memory.find('{', memory.find('}'));
+  ASSERT_NE(second, std::string::npos) << memory;
+  const std::string short_memory = memory.substr(0, second), long_memory = memory.substr(second);
+  EXPECT_GT(json_number(short_memory, "correlation"), 0.999) << memory;
+  EXPECT_NEAR(json_number(short_memory, "gain"), 1.0, 5e-3) << memory;
+  EXPECT_LT(json_number(long_memory, "correlation"), 0.98) << memory;
+  EXPECT_LT(json_number(long_memory, "law_across_abs_N"), 0.95 * json_number(long_memory, "across_abs_N"))
+      << memory;
   // a run without the kinematics columns is refused, naming what is missing
   const CommandResult none = run_scincus("script " + source_path("scripts/rft_on_swim.lua") + " '" + dir +
                                          "' --medium " + medium);
