@@ -367,6 +367,13 @@ class Dem : public ContactPlugin {
         if (cache && why != "no cache file")
           world.log(World::LogLevel::Warning, instance_name,
                     "cache file " + cache_path_ + " not used (" + why + "): preparing the bed again");
+        else if (world.resuming())
+          // The checkpoint holds the particles, but the run's start (its bed,
+          // the bodies' placing in it) is rebuilt from the scene first.
+          world.log(World::LogLevel::Info, instance_name,
+                    "resuming without the run's bed in the cache (" + (cache ? cache_path_ : "cache: false") +
+                        "): pouring it again before the checkpoint is loaded; point SCINCUS_CACHE_DIR (or the "
+                        "scene's cache_dir) at the cache the run started with to skip this");
         try {
           rep_ = dem::prepare_bed(
               *pour, s, [&](const std::string& line) { world.log(World::LogLevel::Info, instance_name, line); },
