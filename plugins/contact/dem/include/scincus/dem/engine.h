@@ -25,12 +25,14 @@
 //    body contacts conserve angular momentum exactly.
 //  * Contact history (laws with `tangential_spring`, when `Law::history(p)`):
 //    an elastic tangential displacement xi per contact (Cundall-Strack).
-//    Pair contacts keep xi beside the pair list; at a rebuild the touching
-//    pairs' xi are gathered by particle id (the smaller id first, xi as that
-//    particle's displacement relative to the other), counting-sorted by that
-//    id and looked up again for the new pairs, so xi survives re-sorting and
-//    is independent of the thread count; the gathered springs are held only
-//    during the rebuild. Wall contacts keep xi (in-plane components) per
+//    Pair contacts keep xi beside the pair list; at a rebuild each new pair
+//    finds its xi in the last build's lists, by the two particles' memory
+//    indices before the re-sort (the sort's permutation; the old lists are
+//    held only during the rebuild), so xi survives re-sorting and is
+//    independent of the thread count. A checkpoint keeps the touching pairs'
+//    xi by particle id (the smaller id first, xi as that particle's
+//    displacement relative to the other), counting-sorted by that id for the
+//    first rebuild after a load. Wall contacts keep xi (in-plane components) per
 //    particle and wall, but only for the particles within reach of that wall
 //    when the list was built (no other can touch it before the next rebuild):
 //    a compact record list, laid out again at each rebuild. Body contacts
@@ -834,8 +836,17 @@ class Engine final : public EngineBase {
     need_rebuild_ = false;
     ++rebuilds_;
     const int n = n_;
+    // History: the springs go from the lists in use to the new ones by the
+    // particles' memory indices before the sort (perm below), the lists in
+    // use being kept until then; after a load, by ids from the checkpoint
+    // (carry_). Either way the same spring reaches the same pair.
+    PairCarry old;
     if (history_) {
-      if (!carry_pending_) gather_pair_history();
+      if (!carry_pending_ && lists_hold_springs()) {
+        old.lists.swap(lists_);
+        old.range = range_;
+        old.index_by_owner(n);
+      }
       carry_pending_ = false;
     }
     // grid from the particles' extent (clamped so the cell count stays bounded)
@@ -902,6 +913,9 @@ class Engine final : public EngineBase {
     // per-thread particle ranges and half lists
     lists_.resize(T);
     bufs_.resize(T);
+    list_size_hint_ = 0;
+    for (const PairList& L : old.lists) list_size_hint_ += L.i.size();
+    list_size_hint_ /= T;
     split_ranges_for_search();
     mark_awake_cells(ncell);
 #pragma omp parallel num_threads(T)
@@ -913,7 +927,10 @@ class Engine final : public EngineBase {
       // the list is held until the next rebuild: no spare capacity from its growth
       lists_[t].i.shrink_to_fit();
       lists_[t].j.shrink_to_fit();
-      if (history_) apply_pair_history(t);
+      if (history_) {
+        if (old.range.empty()) apply_pair_history(t);
+        else carry_pair_history(t, old, perm);
+      }
       ForceBuffer& b = bufs_[t];
       b.lo = range_[t];
       int hi = range_[t + 1];
@@ -1066,12 +1083,6 @@ class Engine final : public EngineBase {
     return slot == 0 ? c.floor : slot == 1 ? c.lid : slot < 4 ? c.side_x : c.side_y;
   }
 
-  // carry_ := the touching pairs' xi from the lists in use (ids of the
-  // current memory order), counting-sorted by the smaller id.
-  void gather_pair_history() {
-    index_pair_history([&](auto&& put) { for_each_pair_xi(put); });
-  }
-
   // Calls put(PairXi) for each touching pair of the lists in use, keyed by
   // ids (smaller first, xi of that particle relative to the other).
   template <class Put>
@@ -1189,6 +1200,70 @@ class Engine final : public EngineBase {
     std::vector<PairXi>(static_cast<std::size_t>(carry_start_.back())).swap(carry_);
     std::vector<std::int32_t> fill(carry_start_.begin(), carry_start_.end() - 1);
     for_each([&](const PairXi& e) { carry_[fill[e.a]++] = e; });
+  }
+
+  // The lists in use have their springs (none after set_particles) and
+  // their ranges cover the particles as they are.
+  bool lists_hold_springs() const {
+    if (lists_.empty() || range_.size() != lists_.size() + 1 || range_.back() > n_) return false;
+    for (const PairList& L : lists_)
+      if (L.hx.size() != L.i.size() || L.hy.size() != L.i.size() || L.hz.size() != L.i.size()) return false;
+    return true;
+  }
+
+  // The lists of the last build, with each owner's pairs found by its
+  // memory index: list u holds the pairs whose first particle lies in
+  // [range[u], range[u + 1]), one owner after another (built i by i).
+  struct PairCarry {
+    std::vector<PairList> lists;
+    std::vector<int> range;
+    std::vector<std::int32_t> first;  // per particle: its first pair in its owner's list
+    void index_by_owner(int n) {
+      first.assign(static_cast<std::size_t>(n) + 1, 0);
+      for (std::size_t u = 0; u < lists.size(); ++u) {
+        const auto& I = lists[u].i;
+        std::size_t k = 0;
+        for (int p = range[u]; p < range[u + 1]; ++p) {
+          first[p] = static_cast<std::int32_t>(k);
+          while (k < I.size() && I[k] == p) ++k;
+        }
+      }
+    }
+    // The spring of the pair (p, q) as p's displacement relative to q, if
+    // listed (as p's or as q's pair) and nonzero: false otherwise.
+    bool find(std::int32_t p, std::int32_t q, double xi[3]) const {
+      for (int pass = 0; pass < 2; ++pass) {
+        const std::int32_t a = pass == 0 ? p : q, b = pass == 0 ? q : p;
+        std::size_t u = 0;
+        while (u + 1 < lists.size() && a >= range[u + 1]) ++u;
+        if (a < range[u] || a >= range[u + 1]) continue;
+        const PairList& L = lists[u];
+        const std::size_t end = a + 1 < range[u + 1] ? static_cast<std::size_t>(first[a + 1]) : L.i.size();
+        for (std::size_t k = first[a]; k < end; ++k) {
+          if (L.j[k] != b) continue;
+          if (L.hx.size() != L.i.size() || (L.hx[k] == 0 && L.hy[k] == 0 && L.hz[k] == 0)) return false;
+          const double sg = pass == 0 ? 1.0 : -1.0;
+          xi[0] = sg * L.hx[k]; xi[1] = sg * L.hy[k]; xi[2] = sg * L.hz[k];
+          return true;
+        }
+      }
+      return false;
+    }
+  };
+
+  // xi of thread t's new pairs from the lists of the last build (perm[new]
+  // = old memory index; zero for new contacts): what apply_pair_history
+  // gives from the same springs keyed by ids, without the sort by id, whose
+  // every access lands at random in the bed.
+  void carry_pair_history(int t, const PairCarry& old, const std::vector<std::int32_t>& perm) {
+    PairList& L = lists_[t];
+    const std::size_t np = L.i.size();
+    assign_exact(L.hx, np); assign_exact(L.hy, np); assign_exact(L.hz, np);
+    double xi[3];
+    for (std::size_t k = 0; k < np; ++k) {
+      if (!old.find(perm[L.i[k]], perm[L.j[k]], xi)) continue;
+      L.hx[k] = xi[0]; L.hy[k] = xi[1]; L.hz[k] = xi[2];
+    }
   }
 
   // The carried springs serve only the lookups of a rebuild (or a load).
@@ -1408,7 +1483,8 @@ class Engine final : public EngineBase {
     // Room for the last list's count and a sixteenth more (the count changes
     // little between rebuilds), so the list seldom grows by doubling while
     // built; the rebuild then trims it to its size.
-    const std::size_t expect = L.i.size() + L.i.size() / 16 + 64;
+    const std::size_t last = std::max(L.i.size(), list_size_hint_);
+    const std::size_t expect = last + last / 16 + 64;
     L.i.clear();
     L.j.clear();
     L.i.reserve(expect);
@@ -1878,6 +1954,7 @@ class Engine final : public EngineBase {
   std::vector<PairXi> carry_;
   std::vector<std::int32_t> carry_start_;  // carry_ index by the smaller id
   bool carry_pending_ = false;             // carry_ loaded from a checkpoint for the next rebuild
+  std::size_t list_size_hint_ = 0;         // a thread's share of the last build's pairs (history hands them over)
   int nthreads_ = 1;
   int n_ = 0;
   double rmax_ = 0;
