@@ -167,6 +167,13 @@ local function law_force(v_along, v_across, yaw_rate)
   return fa * depth_factor, fc * depth_factor
 end
 
+-- The correlation of two series and the least-squares gain of the first on
+-- the second, from their sums of products (a.b, a.a, b.b).
+local function correlation_and_gain(num, m2, l2)
+  if m2 <= 0 or l2 <= 0 then return 0, 0 end
+  return num / math.sqrt(m2 * l2), num / l2
+end
+
 -- The lag (in samples, measured behind the law when > 0) at which the
 -- measured series best correlates with the law's, within +-max_lag samples.
 local function best_lag(measured, from_law, max_lag)
@@ -176,8 +183,7 @@ local function best_lag(measured, from_law, max_lag)
       local a, b = measured[k], from_law[k - lag]
       num, m2, l2 = num + a * b, m2 + a * a, l2 + b * b
     end
-    if m2 <= 0 or l2 <= 0 then return 0, 0 end
-    return num / math.sqrt(m2 * l2), num / l2
+    return correlation_and_gain(num, m2, l2)
   end
   local best, best_corr, best_gain = 0, at(0)
   local corr0 = best_corr
@@ -256,10 +262,9 @@ for _, m in ipairs(memory) do
       mabs, labs, count = mabs + math.abs(a), labs + math.abs(b), count + 1
     end
   end
-  memory_rows[#memory_rows + 1] = {form = m.form, scale = m.scale,
-                                   correlation = (m2 > 0 and l2 > 0) and num / math.sqrt(m2 * l2) or 0,
-                                   gain = l2 > 0 and num / l2 or 0, across_abs_N = mabs / count,
-                                   law_across_abs_N = labs / count}
+  local correlation, gain = correlation_and_gain(num, m2, l2)
+  memory_rows[#memory_rows + 1] = {form = m.form, scale = m.scale, correlation = correlation, gain = gain,
+                                   across_abs_N = mabs / count, law_across_abs_N = labs / count}
 end
 
 local total = {along_N = 0, law_along_N = 0, across_abs_N = 0, law_across_abs_N = 0}

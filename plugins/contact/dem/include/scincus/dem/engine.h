@@ -913,13 +913,14 @@ class Engine final : public EngineBase {
     // per-thread particle ranges and half lists
     lists_.resize(T);
     bufs_.resize(T);
-    list_size_hint_ = 0;
-    for (const PairList& L : old.lists) list_size_hint_ += L.i.size();
-    list_size_hint_ /= T;
+    // the lists handed to the carry leave their sizes behind: a thread's share
+    std::size_t size_hint = 0;
+    for (const PairList& L : old.lists) size_hint += L.i.size();
+    size_hint /= T;
     split_ranges_for_search();
     mark_awake_cells(ncell);
 #pragma omp parallel num_threads(T)
-    build_pairs(omp_get_thread_num());
+    build_pairs(omp_get_thread_num(), size_hint);
     if (sleeping() && T > 1) resplit_lists_by_work();
 #pragma omp parallel num_threads(T)
     {
@@ -1230,7 +1231,8 @@ class Engine final : public EngineBase {
       }
     }
     // The spring of the pair (p, q) as p's displacement relative to q, if
-    // listed (as p's or as q's pair) and nonzero: false otherwise.
+    // listed (as p's or as q's pair) and nonzero: false otherwise. The lists
+    // hold their springs (lists_hold_springs).
     bool find(std::int32_t p, std::int32_t q, double xi[3]) const {
       for (int pass = 0; pass < 2; ++pass) {
         const std::int32_t a = pass == 0 ? p : q, b = pass == 0 ? q : p;
@@ -1241,7 +1243,7 @@ class Engine final : public EngineBase {
         const std::size_t end = a + 1 < range[u + 1] ? static_cast<std::size_t>(first[a + 1]) : L.i.size();
         for (std::size_t k = first[a]; k < end; ++k) {
           if (L.j[k] != b) continue;
-          if (L.hx.size() != L.i.size() || (L.hx[k] == 0 && L.hy[k] == 0 && L.hz[k] == 0)) return false;
+          if (L.hx[k] == 0 && L.hy[k] == 0 && L.hz[k] == 0) return false;  // as for_each_pair_xi skips it
           const double sg = pass == 0 ? 1.0 : -1.0;
           xi[0] = sg * L.hx[k]; xi[1] = sg * L.hy[k]; xi[2] = sg * L.hz[k];
           return true;
@@ -1478,12 +1480,13 @@ class Engine final : public EngineBase {
     asleep_fraction_sum_ += n > 0 ? static_cast<double>(asleep_now) / n : 0.0;
   }
 
-  void build_pairs(int t) {
+  void build_pairs(int t, std::size_t size_hint) {
     PairList& L = lists_[t];
-    // Room for the last list's count and a sixteenth more (the count changes
-    // little between rebuilds), so the list seldom grows by doubling while
-    // built; the rebuild then trims it to its size.
-    const std::size_t last = std::max(L.i.size(), list_size_hint_);
+    // Room for the last list's count (size_hint where the history carry took
+    // the lists: a thread's share of their pairs) and a sixteenth more (the
+    // count changes little between rebuilds), so the list seldom grows by
+    // doubling while built; the rebuild then trims it to its size.
+    const std::size_t last = std::max(L.i.size(), size_hint);
     const std::size_t expect = last + last / 16 + 64;
     L.i.clear();
     L.j.clear();
@@ -1954,7 +1957,6 @@ class Engine final : public EngineBase {
   std::vector<PairXi> carry_;
   std::vector<std::int32_t> carry_start_;  // carry_ index by the smaller id
   bool carry_pending_ = false;             // carry_ loaded from a checkpoint for the next rebuild
-  std::size_t list_size_hint_ = 0;         // a thread's share of the last build's pairs (history hands them over)
   int nthreads_ = 1;
   int n_ = 0;
   double rmax_ = 0;
