@@ -360,7 +360,18 @@ class Dem : public ContactPlugin {
         const std::function<void()>& f;
         ~AfterPrepare() { if (f) f(); }
       } after{hooks_.after_prepare};
-      if (cache && dem::load_bed(cache_path_, key, parts, rep_, &why)) {
+      const std::string bed_file = p_.string("bed_file");
+      if (!bed_file.empty()) {
+        std::string file_key;
+        if (!dem::load_bed(bed_file, key, parts, rep_, &why, dem::BedKeyMatch::AnyLaw, &file_key))
+          throw p_.error("bed_file", bed_file + ": " + (why == "no cache file" ? "no such file" : why));
+        bed_file_law_ = dem::bed_key_law(file_key);
+        cache_path_ = bed_file;
+        world.log(World::LogLevel::Info, instance_name,
+                  "bed loaded from " + bed_file + " (" + std::to_string(rep_.particles) + " particles" +
+                      (bed_file_law_ == s.law ? ", poured under this run's law)"
+                                              : ", poured under another law: " + bed_file_law_ + ")"));
+      } else if (cache && dem::load_bed(cache_path_, key, parts, rep_, &why)) {
         world.log(World::LogLevel::Info, instance_name,
                   "bed loaded from cache " + cache_path_ + " (" + std::to_string(rep_.particles) + " particles)");
       } else {
@@ -398,7 +409,8 @@ class Dem : public ContactPlugin {
   }
 
   void report_bed(Summary& sum) const {
-    sum.set("bed", rep_.from_cache ? "cache" : "poured");
+    sum.set("bed", !p_.string("bed_file").empty() ? "file" : rep_.from_cache ? "cache" : "poured");
+    if (!p_.string("bed_file").empty()) sum.set("bed_file_law", bed_file_law_);
     sum.set("packing_fraction", rep_.packing_fraction);
     sum.set("bed_surface_z_m", rep_.surface_z);
     sum.set("bed_prep_wall_s", rep_.wall_s);
@@ -779,6 +791,7 @@ class Dem : public ContactPlugin {
   ContainerWalls walls_;  // a World service (the swim summary's clearance)
   std::vector<BodyHandle> handles_;
   std::string cache_path_;
+  std::string bed_file_law_;  // bed_file: the law its bed was poured under
   double pd_m_ = 0.00587, fill_m_ = 0, surface_z_ = NAN;
   int substeps_ = 1;
   bool poured_ = false;
@@ -839,6 +852,11 @@ std::vector<ParamDecl> dem_param_decls() {
       real_param("relax_s", 0.02, "s", "relaxation after levelling").at_least(0),
       bool_param("cache", true, "reuse a prepared bed from the bed cache (keyed by everything that determines it)"),
       string_param("cache_dir", "", "bed cache folder (empty: $SCINCUS_CACHE_DIR/beds or ~/.cache/scincus/beds)").path(PathUse::Write),
+      string_param("bed_file", "",
+                   "start from this bed file (another run's summary `bed_cache_file`) instead of the cache or a pour: "
+                   "it must hold a bed of this container, fill, beads and preparation, poured under any law (one bed "
+                   "for two laws); empty: the cache or a pour")
+          .path(PathUse::Read),
       real_param("skin_m", 4e-4, "m", "Verlet list skin").above(0),
       int_param("substeps", 1, "DEM steps per world step (bodies move kinematically within)").range(1, 100000),
       real_param("expected_speed_m_s", 0.5, "m/s",
@@ -881,14 +899,15 @@ std::vector<ParamDecl> dem_param_decls() {
 std::vector<OutputDecl> dem_output_decls() {
   // "particles" and "warnings" (the clearance warnings go there) are the kernel's.
   return {
-      summary_key("bed", "", "where the particles came from: explicit, poured or cache"),
+      summary_key("bed", "", "where the particles came from: explicit, poured, cache or file (bed_file)"),
       summary_key("packing_fraction", "1",
                   "poured bed: packing fraction of the bulk (2 PD in from walls and floor, below the surface)"),
       summary_key("bed_surface_z_m", "m", "poured bed: height of the levelled surface"),
       summary_key("bed_prep_wall_s", "s", "poured bed: wall-clock time of the preparation (the original's if cached)"),
       summary_key("bed_settle_time_s", "s", "poured bed: simulated settling time"),
       summary_key("bed_from_cache", "", "poured bed: whether it was loaded from the bed cache"),
-      summary_key("bed_cache_file", "", "poured bed with cache: true: path of the bed cache file"),
+      summary_key("bed_cache_file", "", "poured bed with cache: true (or bed_file): path of the bed file"),
+      summary_key("bed_file_law", "", "bed_file: the law the file's bed was poured under"),
       summary_key("bed_highest_centre_z_m", "m", "poured bed: the highest particle centre (the levelling, as run)"),
       summary_key("dem_threads", "", "OpenMP threads the engine runs on (fewer for a small bed)"),
       summary_key("dem_particles_removed_for_bodies", "",

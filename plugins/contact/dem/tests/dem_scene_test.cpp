@@ -243,3 +243,43 @@ TEST(DemScenes, BodyFrictionKeysTheBedOnlyWhenTheWallsUseIt) {
   EXPECT_FALSE(from_cache("--set contacts.dem.wall_friction=body --set contacts.dem.law.mu_bp=0.6"));
   EXPECT_TRUE(from_cache("--set contacts.dem.wall_friction=body --set contacts.dem.law.mu_bp=0.6"));
 }
+
+TEST(DemScenes, ABedFileIsHandedFromOneLawToAnother) {
+  // One poured bed stepped under two laws: `bed_file` takes the viscous
+  // law's bed for a history run (its own pour packs differently), and
+  // refuses a file poured for another bed, naming the field that differs.
+  const std::string dir = temp_dir("bedfile"), cache = dir + "/cache";
+  const std::string file = dir + "/bed.yaml";
+  std::ofstream(file) << bed_scene(8, 5);
+  const CliRun a = run(file, "", dir, cache);
+  ASSERT_EQ(a.rc, 0) << a.out;
+  const auto q = a.summary.find("\"bed_cache_file\"");
+  ASSERT_NE(q, std::string::npos) << a.summary;
+  const auto s0 = a.summary.find('"', a.summary.find(':', q) + 1) + 1;
+  const std::string bed = a.summary.substr(s0, a.summary.find('"', s0) - s0);
+
+  const std::string history = "--set contacts.dem.law.tangential=history";
+  const CliRun own = run(file, history + " --set contacts.dem.cache=false", dir, cache);
+  ASSERT_EQ(own.rc, 0) << own.out;
+  ASSERT_NE(number(own.summary, "packing_fraction"), number(a.summary, "packing_fraction"))
+      << "the two laws pour the same bed: this test would not tell a handed bed from a poured one";
+
+  const CliRun b = run(file, history + " --set contacts.dem.bed_file=" + bed, dir, cache);
+  ASSERT_EQ(b.rc, 0) << b.out;
+  EXPECT_NE(b.summary.find("\"bed\": \"file\""), std::string::npos) << b.summary;
+  EXPECT_EQ(number(b.summary, "packing_fraction"), number(a.summary, "packing_fraction"));
+  EXPECT_EQ(number(b.summary, "particles"), number(a.summary, "particles"));
+  // the viscous law poured it; the run steps it with history
+  EXPECT_NE(b.summary.find("\"bed_file_law\": \"hertz_coulomb k="), std::string::npos) << b.summary;
+  EXPECT_NE(b.summary.find("gamma_t_coef="), std::string::npos) << b.summary;
+  EXPECT_NE(b.summary.find("tangential=history"), std::string::npos) << b.summary;
+
+  const CliRun other = run(file, "--set contacts.dem.seed=2 --set contacts.dem.bed_file=" + bed, dir, cache);
+  EXPECT_NE(other.rc, 0);
+  EXPECT_NE(other.out.find("bed_file"), std::string::npos) << other.out;
+  EXPECT_NE(other.out.find("seed: the file's 1, this run's 2"), std::string::npos) << other.out;
+
+  const CliRun missing = run(file, "--set contacts.dem.bed_file=" + dir + "/no_such_bed.bin", dir, cache);
+  EXPECT_NE(missing.rc, 0);
+  EXPECT_NE(missing.out.find("no_such_bed.bin"), std::string::npos) << missing.out;
+}

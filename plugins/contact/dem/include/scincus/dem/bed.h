@@ -331,10 +331,54 @@ inline bool save_bed(const std::string& path, const std::string& key, const Part
   return true;
 }
 
+/// A bed key's part that the law does not write: the container, the fill,
+/// the beads and the preparation.
+inline std::string bed_key_without_law(const std::string& key) {
+  const auto at = key.find(" law=");
+  return at == std::string::npos ? key : key.substr(0, at);
+}
+
+/// The law a bed key was poured with (empty if the key names none).
+inline std::string bed_key_law(const std::string& key) {
+  const auto at = key.find(" law=");
+  return at == std::string::npos ? std::string() : key.substr(at + 5);
+}
+
+/// The first field (" name=value") in which two bed keys' law-free parts
+/// differ, as "name: file value, this run value"; empty when they agree.
+inline std::string bed_key_difference(const std::string& file_key, const std::string& run_key) {
+  auto fields = [](const std::string& k) {
+    std::vector<std::string> f;
+    std::size_t at = k.find(' ');
+    while (at != std::string::npos) {
+      const std::size_t next = k.find(' ', at + 1);
+      f.push_back(k.substr(at + 1, next == std::string::npos ? std::string::npos : next - at - 1));
+      at = next;
+    }
+    return f;
+  };
+  const auto a = fields(bed_key_without_law(file_key)), b = fields(bed_key_without_law(run_key));
+  for (std::size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
+    const std::string fa = i < a.size() ? a[i] : "(none)", fb = i < b.size() ? b[i] : "(none)";
+    if (fa == fb) continue;
+    const auto name = fa.substr(0, fa.find('='));
+    auto value = [](const std::string& f) { return f.find('=') == std::string::npos ? f : f.substr(f.find('=') + 1); };
+    return name + ": the file's " + value(fa) + ", this run's " + value(fb);
+  }
+  return "";
+}
+
+/// Which beds load_bed accepts: only the key's own (the cache), or a bed of
+/// the same container, fill, beads and preparation poured under any law
+/// (a bed handed from one law to another, to compare laws on one bed).
+enum class BedKeyMatch { Exact, AnyLaw };
+
 /// Reads a bed written by save_bed. Returns false (and says why in `why`)
-/// when the file is missing, truncated, corrupted (checksum) or for another key.
+/// when the file is missing, truncated, corrupted (checksum) or for another
+/// key. `file_key`, when given, receives the key the file was written with.
 inline bool load_bed(const std::string& path, const std::string& key, ParticleArrays& p, PrepReport& rep,
-                     std::string* why = nullptr) {
+                     std::string* why = nullptr, BedKeyMatch match = BedKeyMatch::Exact,
+                     std::string* file_key = nullptr) {
   auto fail = [&](const char* w) {
     if (why) *why = w;
     return false;
@@ -359,8 +403,13 @@ inline bool load_bed(const std::string& path, const std::string& key, ParticleAr
   std::memcpy(&klen, buf.data() + off, 8);
   off += 8;
   if (klen > end - off) return fail("truncated");
-  if (klen != key.size() || std::memcmp(buf.data() + off, key.data(), key.size()) != 0)
-    return fail("key mismatch (hash collision)");
+  const std::string stored(buf.data() + off, klen);
+  if (file_key) *file_key = stored;
+  if (match == BedKeyMatch::Exact && stored != key) return fail("key mismatch (hash collision)");
+  if (match == BedKeyMatch::AnyLaw && bed_key_without_law(stored) != bed_key_without_law(key)) {
+    if (why) *why = "poured for another bed (" + bed_key_difference(stored, key) + ")";
+    return false;
+  }
   off += klen;
   if (end - off < 8 + 40) return fail("truncated");
   std::memcpy(&n, buf.data() + off, 8);
