@@ -50,6 +50,14 @@ double number(const std::string& json, const std::string& key) {
   return std::strtod(json.c_str() + c + 1, nullptr);
 }
 
+// A string value of summary.json ("" when absent).
+std::string text(const std::string& json, const std::string& key) {
+  const auto p = json.find("\"" + key + "\"");
+  if (p == std::string::npos) return "";
+  const auto s0 = json.find('"', json.find(':', p) + 1) + 1;
+  return json.substr(s0, json.find('"', s0) - s0);
+}
+
 std::string scene(const char* name) { return std::string(SCINCUS_SOURCE_DIR) + "/scenes/" + name; }
 
 demtest::Rk4Result reference(double meff, double v) {
@@ -192,10 +200,8 @@ TEST(DemScenes, BedIsCachedAndRebuiltWhenCorrupted) {
   ASSERT_EQ(c.rc, 0) << c.out;
   EXPECT_NE(c.summary.find("\"bed_from_cache\": false"), std::string::npos);
   // corrupt the first bed's file (flip one byte in the middle): it is rebuilt, not trusted
-  const auto q = b.summary.find("\"bed_cache_file\"");
-  ASSERT_NE(q, std::string::npos);
-  const auto s0 = b.summary.find('"', b.summary.find(':', q) + 1) + 1;
-  const std::string path = b.summary.substr(s0, b.summary.find('"', s0) - s0);
+  const std::string path = text(b.summary, "bed_cache_file");
+  ASSERT_FALSE(path.empty()) << b.summary;
   {
     std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
     ASSERT_TRUE(f.good()) << path;
@@ -253,10 +259,8 @@ TEST(DemScenes, ABedFileIsHandedFromOneLawToAnother) {
   std::ofstream(file) << bed_scene(8, 5);
   const CliRun a = run(file, "", dir, cache);
   ASSERT_EQ(a.rc, 0) << a.out;
-  const auto q = a.summary.find("\"bed_cache_file\"");
-  ASSERT_NE(q, std::string::npos) << a.summary;
-  const auto s0 = a.summary.find('"', a.summary.find(':', q) + 1) + 1;
-  const std::string bed = a.summary.substr(s0, a.summary.find('"', s0) - s0);
+  const std::string bed = text(a.summary, "bed_cache_file");
+  ASSERT_FALSE(bed.empty()) << a.summary;
 
   const std::string history = "--set contacts.dem.law.tangential=history";
   const CliRun own = run(file, history + " --set contacts.dem.cache=false", dir, cache);
@@ -266,12 +270,11 @@ TEST(DemScenes, ABedFileIsHandedFromOneLawToAnother) {
 
   const CliRun b = run(file, history + " --set contacts.dem.bed_file=" + bed, dir, cache);
   ASSERT_EQ(b.rc, 0) << b.out;
-  EXPECT_NE(b.summary.find("\"bed\": \"file\""), std::string::npos) << b.summary;
+  EXPECT_EQ(text(b.summary, "bed"), "file") << b.summary;
   EXPECT_EQ(number(b.summary, "packing_fraction"), number(a.summary, "packing_fraction"));
   EXPECT_EQ(number(b.summary, "particles"), number(a.summary, "particles"));
   // the viscous law poured it; the run steps it with history
-  EXPECT_NE(b.summary.find("\"bed_file_law\": \"hertz_coulomb k="), std::string::npos) << b.summary;
-  EXPECT_NE(b.summary.find("gamma_t_coef="), std::string::npos) << b.summary;
+  EXPECT_NE(text(b.summary, "bed_file_law").find("gamma_t_coef="), std::string::npos) << b.summary;
   EXPECT_NE(b.summary.find("tangential=history"), std::string::npos) << b.summary;
 
   const CliRun other = run(file, "--set contacts.dem.seed=2 --set contacts.dem.bed_file=" + bed, dir, cache);
