@@ -364,7 +364,7 @@ class Dem : public ContactPlugin {
       if (!bed_file.empty()) {
         std::string file_key;
         if (!dem::load_bed(bed_file, key, parts, rep_, &why, dem::BedKeyMatch::AnyLaw, &file_key))
-          throw p_.error("bed_file", bed_file + ": " + (why == "no cache file" ? "no such file" : why));
+          throw p_.error("bed_file", bed_file + ": " + why);
         bed_file_law_ = dem::bed_key_law(file_key);
         cache_path_ = bed_file;
         world.log(World::LogLevel::Info, instance_name,
@@ -375,7 +375,7 @@ class Dem : public ContactPlugin {
         world.log(World::LogLevel::Info, instance_name,
                   "bed loaded from cache " + cache_path_ + " (" + std::to_string(rep_.particles) + " particles)");
       } else {
-        if (cache && why != "no cache file")
+        if (cache && why != "no such file")
           world.log(World::LogLevel::Warning, instance_name,
                     "cache file " + cache_path_ + " not used (" + why + "): preparing the bed again");
         else if (world.resuming())
@@ -409,8 +409,9 @@ class Dem : public ContactPlugin {
   }
 
   void report_bed(Summary& sum) const {
-    sum.set("bed", !p_.string("bed_file").empty() ? "file" : rep_.from_cache ? "cache" : "poured");
-    if (!p_.string("bed_file").empty()) sum.set("bed_file_law", bed_file_law_);
+    const bool from_file = !p_.string("bed_file").empty();
+    sum.set("bed", from_file ? "file" : rep_.from_cache ? "cache" : "poured");
+    if (from_file) sum.set("bed_file_law", bed_file_law_);
     sum.set("packing_fraction", rep_.packing_fraction);
     sum.set("bed_surface_z_m", rep_.surface_z);
     sum.set("bed_prep_wall_s", rep_.wall_s);

@@ -384,7 +384,7 @@ inline bool load_bed(const std::string& path, const std::string& key, ParticleAr
     return false;
   };
   std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return fail("no cache file");
+  if (!f) return fail("no such file");
   std::vector<char> buf;
   char tmp[1 << 16];
   std::size_t got;
