@@ -2,8 +2,8 @@
 # Sets up and builds (as setup.sh, without the demo), then runs the whole test
 # suite with ctest. Works on a fresh Debian 12 machine by itself.
 # Then builds the suite again with AddressSanitizer and UndefinedBehaviorSanitizer
-# (build-asan/) and runs its fast tests (`ctest -L fast`); a sanitizer report
-# fails the run. SCINCUS_SANITIZER_TESTS=0 skips that second stage.
+# (build-asan/) and runs its fast tests (`ctest -L fast`, a failed test once
+# more); a sanitizer report fails the run. SCINCUS_SANITIZER_TESTS=0 skips that second stage.
 set -euo pipefail
 cd "$(dirname "$0")"
 jobs="$(nproc 2>/dev/null || echo 2)"
@@ -21,6 +21,11 @@ if [ "${SCINCUS_SANITIZER_TESTS:-1}" != 0 ]; then
   cmake --build build-asan -j "$jobs" --target fast_tests
   cd build-asan
   rm -rf test_cache
+  # LeakSanitizer's own tracer crashes now and then at a process's exit ("Tracer
+  # caught signal 11 ... LeakSanitizer has encountered a fatal error", a known
+  # bug of the tool: google/sanitizers#1353), which fails a test whose code did
+  # nothing wrong; so a failed test runs once more, and a report that comes
+  # back on the second run still fails.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --output-on-failure --no-tests=error -j "$jobs" --timeout 900 -L fast
+    ctest --output-on-failure --no-tests=error -j "$jobs" --timeout 900 -L fast --repeat until-pass:2
 fi
