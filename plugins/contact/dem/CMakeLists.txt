@@ -14,6 +14,7 @@ target_compile_options(scincus_dem_engine INTERFACE -O3 -fno-math-errno
 # on two (311k beads: 5%), the same state bit for bit (plugins/contact/dem/
 # README.md, "Performance design"). The flag is g++'s own, so only this
 # build uses it: plugins built against an installed Scincus do not get it.
+# Measured on AMD only; -DSCINCUS_DEM_SCALAR_GATHERS=OFF gives the gathers back.
 include(CheckCXXCompilerFlag)
 set(SCINCUS_DEM_NO_GATHER_FLAG "-mtune-ctrl=^use_gather,^use_gather_2parts,^use_gather_4parts")
 check_cxx_compiler_flag("${SCINCUS_DEM_NO_GATHER_FLAG}" SCINCUS_HAS_DEM_NO_GATHER_FLAG)
