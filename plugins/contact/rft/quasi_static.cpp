@@ -32,6 +32,9 @@ QuasiStaticSwimmer::QuasiStaticSwimmer(ChainBody body, WaveGait gait, PlaneLaw l
   if (body_.elements_per_segment < 1) body_.elements_per_segment = 1;
   if (body_.elements_per_cap < 1) body_.elements_per_cap = 1;
   if (options_.steps_per_cycle < 4) options_.steps_per_cycle = 4;
+  if (!(options_.memory_m >= 0) || !std::isfinite(options_.memory_m))
+    throw std::invalid_argument("the memory's relaxation travel must be zero (none) or positive");
+  if (options_.memory_cycles < 1) options_.memory_cycles = 1;
   if (!(law_.max_force_N_m() > 0)) throw std::invalid_argument("the RFT medium has no drag (all coefficients zero)");
 }
 
@@ -122,19 +125,35 @@ BodyElements QuasiStaticSwimmer::elements(double t) const {
   return e;
 }
 
-Eigen::Vector2d QuasiStaticSwimmer::element_force(const BodyElements& e, size_t i, const Eigen::Vector2d& v) const {
+Eigen::Vector2d QuasiStaticSwimmer::element_force(const BodyElements& e, size_t i, const Eigen::Vector2d& v,
+                                                  const Relaxation& memory) const {
   if (e.cap_side[i] != 0 && !caps_.empty()) return caps_.force(v, e.cap_side[i] * e.axis[i], 0.0);
-  return law_.force(v, e.axis[i], 0.0);
+  const Eigen::Vector2d f = law_.force(v, e.axis[i], 0.0);
+  if (!memory.before) return f;
+  // The force relaxes toward the law's over the element's travel in the
+  // step, exactly for a law held at its end-of-step value.
+  const Eigen::Vector2d& t = e.axis[i];
+  const Eigen::Vector2d n(-t.y(), t.x());
+  const double kept = std::exp(-v.norm() * memory.dt_s / options_.memory_m);
+  double along = f.dot(t), across = f.dot(n);
+  across += (memory.before->element_across_N_m[i] - across) * kept;
+  if (options_.memory_along) along += (memory.before->element_along_N_m[i] - along) * kept;
+  return along * t + across * n;
 }
 
 Eigen::Vector3d QuasiStaticSwimmer::net_load(const BodyElements& e, const Eigen::Vector3d& q) const {
+  return net_load(e, q, Relaxation{});
+}
+
+Eigen::Vector3d QuasiStaticSwimmer::net_load(const BodyElements& e, const Eigen::Vector3d& q,
+                                             const Relaxation& memory) const {
   Eigen::Vector3d load = Eigen::Vector3d::Zero();
   const Eigen::Vector2d V(q.x(), q.y());
   const double om = q.z();
   for (size_t i = 0; i < e.position_m.size(); ++i) {
     const Eigen::Vector2d& r = e.position_m[i];
     const Eigen::Vector2d v = V + om * Eigen::Vector2d(-r.y(), r.x()) + e.shape_velocity_m_s[i];
-    const Eigen::Vector2d f = element_force(e, i, v) * e.length_m[i];
+    const Eigen::Vector2d f = element_force(e, i, v, memory) * e.length_m[i];
     load.x() += f.x();
     load.y() += f.y();
     load.z() += cross2(r, f);
@@ -143,6 +162,19 @@ Eigen::Vector3d QuasiStaticSwimmer::net_load(const BodyElements& e, const Eigen:
 }
 
 QsInstant QuasiStaticSwimmer::solve_instant(double t, const Eigen::Vector3d& guess) const {
+  return solve(t, guess, Relaxation{});
+}
+
+QsInstant QuasiStaticSwimmer::solve_instant(double t, const Eigen::Vector3d& guess, const QsInstant& before,
+                                            double dt_s) const {
+  if (!(options_.memory_m > 0)) throw std::invalid_argument("solve_instant with a relaxation needs memory_m > 0");
+  const size_t count = elements(t).position_m.size();
+  if (before.element_across_N_m.size() != count || before.element_along_N_m.size() != count)
+    throw std::invalid_argument("solve_instant: the instant before has no force per element");
+  return solve(t, guess, Relaxation{&before, dt_s});
+}
+
+QsInstant QuasiStaticSwimmer::solve(double t, const Eigen::Vector3d& guess, const Relaxation& memory) const {
   const BodyElements e = elements(t);
   double total_len = 0.0;
   for (double l : e.length_m) total_len += l;
@@ -152,7 +184,7 @@ QsInstant QuasiStaticSwimmer::solve_instant(double t, const Eigen::Vector3d& gue
   const double F0 = law_.max_force_N_m() * total_len;
   auto scaled_residual = [&](const Eigen::Vector3d& x) {
     Eigen::Vector3d q(x.x() * U, x.y() * U, x.z() * U / L);
-    Eigen::Vector3d r = net_load(e, q);
+    Eigen::Vector3d r = net_load(e, q, memory);
     return Eigen::Vector3d(r.x() / F0, r.y() / F0, r.z() / (F0 * L));
   };
   Eigen::Vector3d x(guess.x() / U, guess.y() / U, guess.z() * L / U);
@@ -189,47 +221,83 @@ QsInstant QuasiStaticSwimmer::solve_instant(double t, const Eigen::Vector3d& gue
   out.velocity_m_s = Eigen::Vector2d(x.x() * U, x.y() * U);
   out.angular_velocity_rad_s = x.z() * U / L;
   const Eigen::Vector3d q(out.velocity_m_s.x(), out.velocity_m_s.y(), out.angular_velocity_rad_s);
-  const Eigen::Vector3d load = net_load(e, q);
+  const Eigen::Vector3d load = net_load(e, q, memory);
   out.net_force_N = Eigen::Vector2d(load.x(), load.y()).norm();
   out.net_torque_N_m = std::abs(load.z());
   double scale = 0.0;
   out.segment_force_along_N.assign(body_.segments, 0.0);
   out.segment_force_across_N.assign(body_.segments, 0.0);
+  out.element_across_N_m.assign(e.position_m.size(), 0.0);
+  out.element_along_N_m.assign(e.position_m.size(), 0.0);
   for (size_t i = 0; i < e.position_m.size(); ++i) {
     const Eigen::Vector2d& rr = e.position_m[i];
     const Eigen::Vector2d v = q.head<2>() + q.z() * Eigen::Vector2d(-rr.y(), rr.x()) + e.shape_velocity_m_s[i];
-    const Eigen::Vector2d f = element_force(e, i, v) * e.length_m[i];
+    const Eigen::Vector2d f_per_m = element_force(e, i, v, memory);
+    const Eigen::Vector2d f = f_per_m * e.length_m[i];
     scale += f.norm();
     // A segment's caps share its axis.
     const Eigen::Vector2d& t = e.axis[i];
+    const Eigen::Vector2d n(-t.y(), t.x());
     out.segment_force_along_N[e.segment[i]] += f.dot(t);
-    out.segment_force_across_N[e.segment[i]] += f.dot(Eigen::Vector2d(-t.y(), t.x()));
+    out.segment_force_across_N[e.segment[i]] += f.dot(n);
+    out.element_across_N_m[i] = f_per_m.dot(n);
+    out.element_along_N_m[i] = f_per_m.dot(t);
   }
   out.drag_scale_N = scale;
   return out;
 }
 
 QsResult QuasiStaticSwimmer::solve_cycle() const {
+  const double T = 1.0 / gait_.frequency_hz;
+  const int K = options_.steps_per_cycle;
+  const double half = 0.5 * T / K;
+  const bool memory = options_.memory_m > 0;
+  std::vector<QsInstant> nodes(2 * K + 1);
+  Eigen::Vector3d guess = Eigen::Vector3d::Zero();
+  auto march = [&](int first) {
+    for (int k = first; k <= 2 * K; ++k) {
+      nodes[k] = solve(half * k, guess,
+                       memory && k > 0 ? Relaxation{&nodes[k - 1], half} : Relaxation{});
+      guess = Eigen::Vector3d(nodes[k].velocity_m_s.x(), nodes[k].velocity_m_s.y(), nodes[k].angular_velocity_rad_s);
+    }
+  };
+  // With memory the first cycle starts from the law's own forces; each next
+  // one from where the last ended (t = T is t = 0 of the periodic shape).
+  march(0);
+  QsResult res = measure_cycle(nodes);
+  int solves = res.solves;
+  for (int c = 2; memory && c <= options_.memory_cycles; ++c) {
+    nodes[0] = nodes[2 * K];
+    nodes[0].t_s = 0.0;
+    march(1);
+    QsResult next = measure_cycle(nodes);
+    solves += next.solves - 1;
+    next.cycles = c;
+    const bool repeats = std::abs(next.wave_efficiency - res.wave_efficiency) < 1e-6;
+    res = std::move(next);
+    if (repeats) break;
+  }
+  res.solves = solves;
+  return res;
+}
+
+// What one cycle's nodes give: the body's travel (RK4 on its pose), the
+// wave it made and the forces it met.
+QsResult QuasiStaticSwimmer::measure_cycle(const std::vector<QsInstant>& nodes) const {
   QsResult res;
   const double T = 1.0 / gait_.frequency_hz;
   const int K = options_.steps_per_cycle;
   const double dt = T / K;
   const double L = body_.length_m;
-  // Pose of the body frame in the world: position X, heading theta.
   Eigen::Vector2d X(0, 0);
   double theta = 0.0;
-  Eigen::Vector3d guess = Eigen::Vector3d::Zero();
-  std::vector<QsInstant> nodes(2 * K + 1);
-  for (int k = 0; k <= 2 * K; ++k) {
-    nodes[k] = solve_instant(0.5 * dt * k, guess);
-    guess = Eigen::Vector3d(nodes[k].velocity_m_s.x(), nodes[k].velocity_m_s.y(), nodes[k].angular_velocity_rad_s);
+  for (const QsInstant& q : nodes) {
     res.solves += 1;
-    res.max_iterations_used = std::max(res.max_iterations_used, nodes[k].iterations);
-    res.converged = res.converged && nodes[k].converged;
-    if (nodes[k].drag_scale_N > 0) {
-      res.max_relative_force = std::max(res.max_relative_force, nodes[k].net_force_N / nodes[k].drag_scale_N);
-      res.max_relative_torque =
-          std::max(res.max_relative_torque, nodes[k].net_torque_N_m / (nodes[k].drag_scale_N * L));
+    res.max_iterations_used = std::max(res.max_iterations_used, q.iterations);
+    res.converged = res.converged && q.converged;
+    if (q.drag_scale_N > 0) {
+      res.max_relative_force = std::max(res.max_relative_force, q.net_force_N / q.drag_scale_N);
+      res.max_relative_torque = std::max(res.max_relative_torque, q.net_torque_N_m / (q.drag_scale_N * L));
     }
   }
   // RK4 on (X, theta): dX/dt = R(theta) V(t), dtheta/dt = Omega(t).
@@ -279,7 +347,7 @@ QsResult QuasiStaticSwimmer::solve_cycle() const {
       res.segment_force_along_N[j] += nodes[k].segment_force_along_N[j] / (2 * K);
       res.segment_force_across_abs_N[j] += std::abs(nodes[k].segment_force_across_N[j]) / (2 * K);
     }
-  res.instants = std::move(nodes);
+  res.instants = nodes;
   return res;
 }
 

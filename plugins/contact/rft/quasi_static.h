@@ -44,6 +44,16 @@ struct QsOptions {
   int steps_per_cycle = 32;    // RK4 steps over one cycle (eta converged to ~1e-4)
   double tolerance = 1e-9;     // on the net force / (F0 L) and torque / (F0 L^2)
   int max_iterations = 60;
+  // The bed's memory (docs/results.md, "What a swimming segment meets"): with
+  // memory_m > 0 the force across each segment element does not follow the
+  // law at once but relaxes toward it over the element's own travel,
+  // dF/ds = (F_law - F) / memory_m (the force along, and the free caps when
+  // the medium gives them a law of their own, keep no memory). The cycle is then marched from the law's own forces
+  // until it repeats (eta changing by under 1e-6 from one cycle to the next,
+  // at most memory_cycles cycles).
+  double memory_m = 0.0;
+  bool memory_along = false;   // the force along each element relaxes too (the same travel)
+  int memory_cycles = 40;
 };
 
 /// One instant of the cycle, in the body frame (origin at the centre of mass
@@ -58,6 +68,9 @@ struct QsInstant {
   // The medium's force on each segment (head first; its caps included) along
   // its axis (positive toward the head) and across it (positive to its left).
   std::vector<double> segment_force_along_N, segment_force_across_N;
+  // With memory: each element's force across (and along) its axis per unit
+  // length at this instant (the state the next instant relaxes from).
+  std::vector<double> element_across_N_m, element_along_N_m;
   int iterations = 0;
   bool converged = false;
 };
@@ -74,6 +87,7 @@ struct QsResult {
   double max_relative_force = 0.0;   // max over instants of |F| / drag scale
   double max_relative_torque = 0.0;  // max over instants of |T| / (drag scale * L)
   bool converged = true;
+  int cycles = 1;                  // cycles marched (with memory: until the cycle repeats)
   int solves = 0;
   int max_iterations_used = 0;
   // The medium's force on each segment (head first), as sensor/segment_forces
@@ -107,6 +121,9 @@ class QuasiStaticSwimmer {
   Eigen::Vector3d net_load(const BodyElements& e, const Eigen::Vector3d& motion) const;
   /// The rigid motion (Vx, Vy, Omega) making the net load zero at time t.
   QsInstant solve_instant(double t_s, const Eigen::Vector3d& guess) const;
+  /// The same with memory: each element's force relaxed from the instant
+  /// dt_s earlier (`before`'s element_across_N_m and element_along_N_m).
+  QsInstant solve_instant(double t_s, const Eigen::Vector3d& guess, const QsInstant& before, double dt_s) const;
   /// One cycle.
   QsResult solve_cycle() const;
 
@@ -121,8 +138,17 @@ class QuasiStaticSwimmer {
   PlaneLaw law_;
   QsOptions options_;
   CapLaw caps_;
+  // The force across relaxed from `across_before` over `dt_s` (with memory).
+  struct Relaxation {
+    const QsInstant* before = nullptr;
+    double dt_s = 0.0;
+  };
+  QsInstant solve(double t_s, const Eigen::Vector3d& guess, const Relaxation& memory) const;
+  QsResult measure_cycle(const std::vector<QsInstant>& nodes) const;
   /// The force per unit length on element i moving with v.
-  Eigen::Vector2d element_force(const BodyElements& e, size_t i, const Eigen::Vector2d& v) const;
+  Eigen::Vector2d element_force(const BodyElements& e, size_t i, const Eigen::Vector2d& v,
+                                const Relaxation& memory) const;
+  Eigen::Vector3d net_load(const BodyElements& e, const Eigen::Vector3d& motion, const Relaxation& memory) const;
 };
 
 }  // namespace scincus::rft

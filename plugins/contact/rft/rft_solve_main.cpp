@@ -3,7 +3,8 @@
 //   scincus rft-solve --medium media/study_beads_rft.yaml [--segments N|smooth|5,7,15,smooth]
 //                     [--A-over-lambda 0.2 | --amplitude-rad B] [--wavelengths 1] [--frequency-hz 0.5]
 //                     [--length-m 0.48] [--width-m 0.028] [--no-end-caps] [--elements-per-segment 8]
-//                     [--steps 32] [--cap-leading-share S | --no-cap-law] [--json FILE] [--series FILE] [--bench]
+//                     [--steps 32] [--cap-leading-share S | --no-cap-law] [--memory-m L [--memory-along]]
+//                     [--json FILE] [--series FILE] [--bench]
 //
 // Prints one JSON object per body (a JSON list with several --segments) with
 // the forward speed, wavelength, wave speed and wave efficiency, and the
@@ -36,11 +37,13 @@ const char* kUsage =
     "usage: scincus rft-solve --medium FILE [--segments N|smooth|N1,N2,...] [--A-over-lambda X | --amplitude-rad B]\n"
     "                         [--wavelengths XI] [--frequency-hz F] [--length-m L] [--width-m W] [--no-end-caps]\n"
     "                         [--elements-per-segment M] [--steps K] [--cap-leading-share S | --no-cap-law]\n"
-    "                         [--json FILE] [--series FILE] [--bench]\n"
+    "                         [--memory-m L [--memory-along]] [--json FILE] [--series FILE] [--bench]\n"
     "Quasi-static RFT swimmer (in-plane law of the medium file): forward speed and wave efficiency.\n"
     "A medium with a `caps` law gives it to the head's and tail's free caps; --cap-leading-share S replaces\n"
     "the medium's split of the caps' axial force (JSON cap_leading_share -1: the medium's), --no-cap-law\n"
-    "gives the caps the plane law.\n";
+    "gives the caps the plane law. --memory-m L: the force across each segment relaxes toward the law's\n"
+    "over L metres of its travel (the bed's memory; 0, the default: none), marched until the cycle repeats;\n"
+    "--memory-along: the force along it too.\n";
 
 struct Args {
   std::string medium;
@@ -56,6 +59,8 @@ struct Args {
   int steps = 32;
   double cap_leading_share = -1.0;  // < 0: the medium's
   bool cap_law = true;
+  double memory_m = 0.0;
+  bool memory_along = false;
   std::string json, series;
   bool bench = false;
 };
@@ -109,6 +114,10 @@ Args parse(int argc, char** argv) {
       a.cap_leading_share = to_number(k, value());
       if (!(a.cap_leading_share >= 0 && a.cap_leading_share <= 1)) throw Bad("--cap-leading-share must be in [0, 1]");
     } else if (k == "--no-cap-law") a.cap_law = false;
+    else if (k == "--memory-m") {
+      a.memory_m = to_number(k, value());
+      if (!(a.memory_m >= 0)) throw Bad("--memory-m must be zero (no memory) or a positive travel in metres");
+    } else if (k == "--memory-along") a.memory_along = true;
     else if (k == "--json") a.json = value();
     else if (k == "--series") a.series = value();
     else if (k == "--bench") a.bench = true;
@@ -118,6 +127,7 @@ Args parse(int argc, char** argv) {
     } else throw Bad("unknown argument '" + k + "'");
   }
   if (a.medium.empty()) throw Bad("--medium FILE is required");
+  if (a.memory_along && !(a.memory_m > 0)) throw Bad("--memory-along needs --memory-m L > 0");
   if (!(a.frequency_hz > 0)) throw Bad("--frequency-hz must be positive");
   if (!(a.length_m > 0) || !(a.width_m >= 0)) throw Bad("--length-m must be positive and --width-m >= 0");
   if (!(a.wavelengths > 0)) throw Bad("--wavelengths must be positive");
@@ -145,14 +155,15 @@ std::string json_of(const Case& c, const Args& a, const Medium& m) {
                 "\"lateral_speed_m_s\": %.3g, \"rotation_per_cycle_rad\": %.3g, \"wavelength_m\": %.9g, "
                 "\"wave_speed_m_s\": %.9g, \"wave_efficiency\": %.9g, \"body_lengths_per_cycle\": %.9g, "
                 "\"max_relative_force\": %.3g, \"max_relative_torque\": %.3g, \"converged\": %s, "
-                "\"cap_law\": %s, \"cap_leading_share\": %.6g, \"solves\": %d, \"wall_s\": %.6g}",
+                "\"cap_law\": %s, \"cap_leading_share\": %.6g, \"memory_m\": %.6g, \"memory_along\": %s, \"cycles\": %d, "
+                "\"solves\": %d, \"wall_s\": %.6g}",
                 m.path.c_str(), c.segments, c.smooth ? "true" : "false", a.length_m, a.width_m,
                 a.end_caps ? "true" : "false", a.frequency_hz, a.wavelengths,
                 a.amplitude_rad > 0 ? 0.0 : a.A_over_lambda, c.beta0, r.A_over_lambda, r.forward_speed_m_s,
                 r.lateral_speed_m_s, r.rotation_per_cycle_rad, r.wavelength_m, r.wave_speed_m_s, r.wave_efficiency,
                 r.body_lengths_per_cycle, r.max_relative_force, r.max_relative_torque,
                 r.converged ? "true" : "false", m.has_caps ? "true" : "false", a.cap_leading_share,
-                r.solves, c.wall_s);
+                a.memory_m, a.memory_along ? "true" : "false", r.cycles, r.solves, c.wall_s);
   // The per-segment forces (as sensor/segment_forces reports a DEM swim's),
   // appended: a smooth body has hundreds.
   std::string out(buf);
@@ -184,6 +195,8 @@ QuasiStaticSwimmer make(const Args& a, const Medium& m, int n, double beta0) {
   g.frequency_hz = a.frequency_hz;
   QsOptions o;
   o.steps_per_cycle = a.steps;
+  o.memory_m = a.memory_m;
+  o.memory_along = a.memory_along;
   return QuasiStaticSwimmer(body, g, m.plane, o, m.has_caps ? m.caps : CapLaw{});
 }
 

@@ -128,3 +128,78 @@ TEST(QuasiStatic, RejectsAMediumWithoutDrag) {
   WaveGait g;
   EXPECT_THROW(QuasiStaticSwimmer(body, g, PlaneLaw{}), std::invalid_argument);
 }
+
+namespace {
+QsResult swim_with_memory(double memory_m, double f = 1.0, int segments = 7, bool along = false) {
+  ChainBody body;
+  body.segments = segments;
+  WaveGait g;
+  g.amplitude_rad = calibrate_amplitude_rad(0.2, segments, 1.0);
+  g.frequency_hz = f;
+  QsOptions o;
+  o.memory_m = memory_m;
+  o.memory_along = along;
+  return QuasiStaticSwimmer(body, g, granular(), o).solve_cycle();
+}
+}  // namespace
+
+// A memory over a vanishing travel is the law itself; the march still runs.
+TEST(QuasiStaticMemory, NoTravelNoMemory) {
+  const QsResult plain = swim_with_memory(0.0);
+  const QsResult tiny = swim_with_memory(1e-7);
+  EXPECT_EQ(plain.cycles, 1);
+  EXPECT_GE(tiny.cycles, 2);
+  EXPECT_NEAR(tiny.wave_efficiency, plain.wave_efficiency, 1e-6);
+  EXPECT_NEAR(swim_with_memory(1e-7, 1.0, 7, true).wave_efficiency, plain.wave_efficiency, 1e-6);
+  for (int j = 0; j < 7; ++j)
+    EXPECT_NEAR(tiny.segment_force_across_abs_N[j], plain.segment_force_across_abs_N[j],
+                1e-5 * plain.segment_force_across_abs_N[j]);
+}
+
+// The memory is a travel and the law is rate-independent: the swim is the
+// same at any frequency (a memory in time would not be).
+TEST(QuasiStaticMemory, ATravelMemoryIsRateIndependent) {
+  for (bool along : {false, true}) {
+    const QsResult slow = swim_with_memory(0.025, 0.5, 7, along), fast = swim_with_memory(0.025, 2.0, 7, along);
+    ASSERT_TRUE(slow.converged && fast.converged);
+    EXPECT_NEAR(slow.wave_efficiency, fast.wave_efficiency, 1e-6) << "along " << along;
+    EXPECT_NEAR(slow.forward_speed_m_s * 4.0, fast.forward_speed_m_s, 1e-6) << "along " << along;
+  }
+}
+
+// The marched cycle repeats: the forces across at its end are those at its
+// start, and every instant balances as without memory.
+TEST(QuasiStaticMemory, TheMarchedCycleRepeatsAndBalances) {
+  const QsResult r = swim_with_memory(0.03);
+  ASSERT_TRUE(r.converged);
+  ASSERT_LT(r.cycles, 40);
+  const QsInstant &first = r.instants.front(), &last = r.instants.back();
+  ASSERT_EQ(first.element_across_N_m.size(), last.element_across_N_m.size());
+  double scale = 0.0;
+  for (double f : first.element_across_N_m) scale = std::max(scale, std::abs(f));
+  ASSERT_GT(scale, 0.0);
+  for (size_t i = 0; i < first.element_across_N_m.size(); ++i)
+    EXPECT_NEAR(first.element_across_N_m[i], last.element_across_N_m[i], 1e-4 * scale) << "element " << i;
+  for (const QsInstant& q : r.instants) EXPECT_LT(q.net_force_N / q.drag_scale_N, 1e-8) << "t = " << q.t_s;
+}
+
+// The bed's force across lagging the motion takes from the thrust: the
+// longer the memory, the lower eta (and the harder the body slips sideways).
+TEST(QuasiStaticMemory, LongerMemoryLowerEta) {
+  const double e0 = swim_with_memory(0.0).wave_efficiency;
+  const double e1 = swim_with_memory(0.01).wave_efficiency;
+  const double e2 = swim_with_memory(0.025).wave_efficiency;
+  const double e3 = swim_with_memory(0.05).wave_efficiency;
+  EXPECT_LT(e1, e0);
+  EXPECT_LT(e2, e1);
+  EXPECT_LT(e3, e2);
+  EXPECT_GT(e3, 0.0);
+}
+
+TEST(QuasiStaticMemory, NegativeMemoryIsRefused) {
+  ChainBody body;
+  WaveGait g;
+  QsOptions o;
+  o.memory_m = -0.01;
+  EXPECT_THROW(QuasiStaticSwimmer(body, g, granular(), o), std::invalid_argument);
+}
