@@ -165,15 +165,6 @@ QsInstant QuasiStaticSwimmer::solve_instant(double t, const Eigen::Vector3d& gue
   return solve(t, guess, Relaxation{});
 }
 
-QsInstant QuasiStaticSwimmer::solve_instant(double t, const Eigen::Vector3d& guess, const QsInstant& before,
-                                            double dt_s) const {
-  if (!(options_.memory_m > 0)) throw std::invalid_argument("solve_instant with a relaxation needs memory_m > 0");
-  const size_t count = elements(t).position_m.size();
-  if (before.element_across_N_m.size() != count || before.element_along_N_m.size() != count)
-    throw std::invalid_argument("solve_instant: the instant before has no force per element");
-  return solve(t, guess, Relaxation{&before, dt_s});
-}
-
 QsInstant QuasiStaticSwimmer::solve(double t, const Eigen::Vector3d& guess, const Relaxation& memory) const {
   const BodyElements e = elements(t);
   double total_len = 0.0;

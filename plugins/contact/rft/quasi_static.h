@@ -121,9 +121,6 @@ class QuasiStaticSwimmer {
   Eigen::Vector3d net_load(const BodyElements& e, const Eigen::Vector3d& motion) const;
   /// The rigid motion (Vx, Vy, Omega) making the net load zero at time t.
   QsInstant solve_instant(double t_s, const Eigen::Vector3d& guess) const;
-  /// The same with memory: each element's force relaxed from the instant
-  /// dt_s earlier (`before`'s element_across_N_m and element_along_N_m).
-  QsInstant solve_instant(double t_s, const Eigen::Vector3d& guess, const QsInstant& before, double dt_s) const;
   /// One cycle.
   QsResult solve_cycle() const;
 
