@@ -91,7 +91,7 @@ class SCINCUS_API World {
   /// Typed objects a plugin offers others for the run: the DEM bed's
   /// particles, the robot's geometry, the gait's shape. A service type names
   /// itself and its layout version,
-  ///   struct BedView { static constexpr const char* kServiceName = "scincus.dem.BedView/1"; ... };
+  ///   struct BedView { static constexpr const char* kServiceName = "scincus.dem.BedView/2"; ... };
   /// so a plugin built against another layout finds nothing instead of
   /// misreading it. The owner keeps the object alive for the run; one owner
   /// per type (a second offer of the same type is an error naming both).

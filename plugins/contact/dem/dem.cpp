@@ -250,8 +250,8 @@ class Dem : public ContactPlugin {
     const BedView v = engine_->view();
     double rmin = std::numeric_limits<double>::infinity(), vmax = 0;
     for (int i = 0; i < v.count; ++i) {
-      rmin = std::min(rmin, v.radius[i]);
-      vmax = std::max(vmax, std::sqrt(v.vx[i] * v.vx[i] + v.vy[i] * v.vy[i] + v.vz[i] * v.vz[i]));
+      rmin = std::min(rmin, v.radius_at(i));
+      vmax = std::max(vmax, std::sqrt(v.vx_at(i) * v.vx_at(i) + v.vy_at(i) * v.vy_at(i) + v.vz_at(i) * v.vz_at(i)));
     }
     if (v.count == 0) return 1e300;
     double speed = std::max(p_.real("expected_speed_m_s"), 2 * vmax);
@@ -744,9 +744,9 @@ class Dem : public ContactPlugin {
     }
     for (int i = 0; i < n; ++i) {
       const int k = permutation ? v.id[i] : i;
-      f.x[k] = v.x[i]; f.y[k] = v.y[i]; f.z[k] = v.z[i]; f.radius[k] = v.radius[i];
-      f.vx[k] = v.vx[i]; f.vy[k] = v.vy[i]; f.vz[k] = v.vz[i];
-      f.wx[k] = v.wx[i]; f.wy[k] = v.wy[i]; f.wz[k] = v.wz[i];
+      f.x[k] = v.x_at(i); f.y[k] = v.y_at(i); f.z[k] = v.z_at(i); f.radius[k] = v.radius_at(i);
+      f.vx[k] = v.vx_at(i); f.vy[k] = v.vy_at(i); f.vz[k] = v.vz_at(i);
+      f.wx[k] = v.wx_at(i); f.wy[k] = v.wy_at(i); f.wz[k] = v.wz_at(i);
       f.fx[k] = c.fx[i]; f.fy[k] = c.fy[i]; f.fz[k] = c.fz[i];
       f.id[k] = v.id[i];
       f.contact_count[k] = c.count[i];

@@ -82,13 +82,13 @@ class Collision : public SensorPlugin {
   // overlap and approach speed (positive while approaching)
   void sample_state(double, double& overlap, double& vn) const {
     const int i = find(a_);
-    const double x[3] = {bed_->x[i], bed_->y[i], bed_->z[i]}, v[3] = {bed_->vx[i], bed_->vy[i], bed_->vz[i]};
+    const double x[3] = {bed_->x_at(i), bed_->y_at(i), bed_->z_at(i)}, v[3] = {bed_->vx_at(i), bed_->vy_at(i), bed_->vz_at(i)};
     if (b_ >= 0) {
       const int j = find(b_);
-      const double d[3] = {x[0] - bed_->x[j], x[1] - bed_->y[j], x[2] - bed_->z[j]};
+      const double d[3] = {x[0] - bed_->x_at(j), x[1] - bed_->y_at(j), x[2] - bed_->z_at(j)};
       const double dist = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      overlap = bed_->radius[i] + bed_->radius[j] - dist;
-      const double dv[3] = {v[0] - bed_->vx[j], v[1] - bed_->vy[j], v[2] - bed_->vz[j]};
+      overlap = bed_->radius_at(i) + bed_->radius_at(j) - dist;
+      const double dv[3] = {v[0] - bed_->vx_at(j), v[1] - bed_->vy_at(j), v[2] - bed_->vz_at(j)};
       vn = -(dv[0] * d[0] + dv[1] * d[1] + dv[2] * d[2]) / dist;
       return;
     }
@@ -106,7 +106,7 @@ class Collision : public SensorPlugin {
     wall(c.side_x, 0, -1, c.hi[0]);
     wall(c.side_y, 1, 1, c.lo[1]);
     wall(c.side_y, 1, -1, c.hi[1]);
-    overlap = bed_->radius[i] - best;
+    overlap = bed_->radius_at(i) - best;
   }
 
   long long a_, b_;

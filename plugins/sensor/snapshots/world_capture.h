@@ -106,11 +106,11 @@ inline void capture_frame(const World& world, Frame& f, bool with_particles = tr
   }
   for (int i = 0; i < n; ++i) {
     const int k = permutation ? bed->id[i] : i;
-    f.x[k] = static_cast<float>(bed->x[i]);
-    f.y[k] = static_cast<float>(bed->y[i]);
-    f.z[k] = static_cast<float>(bed->z[i]);
-    f.r[k] = static_cast<float>(bed->radius[i]);
-    f.speed[k] = static_cast<float>(std::sqrt(bed->vx[i] * bed->vx[i] + bed->vy[i] * bed->vy[i] + bed->vz[i] * bed->vz[i]));
+    f.x[k] = static_cast<float>(bed->x_at(i));
+    f.y[k] = static_cast<float>(bed->y_at(i));
+    f.z[k] = static_cast<float>(bed->z_at(i));
+    f.r[k] = static_cast<float>(bed->radius_at(i));
+    f.speed[k] = static_cast<float>(std::sqrt(bed->vx_at(i) * bed->vx_at(i) + bed->vy_at(i) * bed->vy_at(i) + bed->vz_at(i) * bed->vz_at(i)));
   }
   if (!permutation && bed->id) f.id.assign(bed->id, bed->id + n);
 }

@@ -468,6 +468,37 @@ TEST(DemState, SavedAndLoadedEngineContinuesBitIdentically) {
   EXPECT_EQ(a.rebuilds(), b.rebuilds());
 }
 
+// The view other plugins read (BedView, memory order, strided into the
+// engine's particle records) gives every quantity of every particle as the
+// engine's own copy in id order does, after the sort has moved them.
+TEST(DemState, ViewGivesEveryQuantityOfEveryParticle) {
+  HertzCoulomb::Params p;
+  BedSpec s;
+  s.container.hi[0] = 0.05; s.container.hi[1] = 0.04; s.container.hi[2] = 1;
+  s.fill_depth = 0.02;
+  EngineConfig c;
+  c.container = s.container;
+  Engine<HertzCoulomb> e(c, p);
+  e.set_particles(pour(s));
+  e.run(1500);
+  ASSERT_GT(e.rebuilds(), 1);
+  const ParticleArrays q = e.particles();
+  const BedView v = e.view();
+  ASSERT_EQ(v.count, static_cast<int>(q.size()));
+  int moved = 0;
+  for (int i = 0; i < v.count; ++i) {
+    const int k = v.id[i];
+    ASSERT_GE(k, 0);
+    ASSERT_LT(k, v.count);
+    moved += k != i;
+    const double got[10] = {v.x_at(i), v.y_at(i), v.z_at(i), v.radius_at(i), v.vx_at(i),
+                            v.vy_at(i), v.vz_at(i), v.wx_at(i), v.wy_at(i), v.wz_at(i)};
+    const double want[10] = {q.x[k], q.y[k], q.z[k], q.radius[k], q.vx[k], q.vy[k], q.vz[k], q.wx[k], q.wy[k], q.wz[k]};
+    for (int c2 = 0; c2 < 10; ++c2) ASSERT_EQ(got[c2], want[c2]) << "particle " << k << " quantity " << c2;
+  }
+  EXPECT_GT(moved, 0);  // the sort has moved particles: memory order is not id order
+}
+
 TEST(DemState, NonFiniteParticleStateIsRefused) {
   HertzCoulomb::Params p;
   Engine<HertzCoulomb> a(open_config(1e-5), p), b(open_config(1e-5), p);

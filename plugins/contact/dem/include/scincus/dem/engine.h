@@ -6,7 +6,9 @@
 //   LawPluginT<Law>  a "dem_law" plugin that builds Engine<Law>.
 //
 // Design (see ../../../README.md for the measurements behind it):
-//  * SoA particle arrays in double precision; particles are re-sorted by cell
+//  * Each particle's state is one record of 10 doubles (x y z r vx vy vz wx
+//    wy wz), so the pair kernel reaches a neighbour's whole state in two
+//    cache lines with three 4-wide loads; particles are re-sorted by cell
 //    at every neighbour rebuild, so neighbours are close in memory.
 //  * Cell grid (cell >= 2 r_max + skin) -> Verlet half list with a skin; the
 //    list is rebuilt when any particle has moved more than skin/2 since the
@@ -42,6 +44,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -61,6 +64,10 @@
 namespace scincus::dem {
 
 namespace detail {
+
+// Four doubles as one value (the GCC/Clang vector extension): the pair
+// kernel's loads from the particle records, at any 8-byte alignment.
+typedef double Vec4 __attribute__((vector_size(32), aligned(8), may_alias));
 
 inline void cross(const double a[3], const double b[3], double out[3]) {
   out[0] = a[1] * b[2] - a[2] * b[1];
@@ -317,6 +324,8 @@ class Engine final : public EngineBase {
       : cfg_(config), p_(params), history_(detail::uses_history<Law>(params)) {
     set_threads(config.threads);
   }
+  Engine(const Engine&) = delete;  // the columns point into this engine's own state_
+  Engine& operator=(const Engine&) = delete;
 
   /// True when contacts carry tangential history (the law's history model).
   bool history() const { return history_; }
@@ -366,8 +375,12 @@ class Engine final : public EngineBase {
 
   void set_particles(const ParticleArrays& in) override {
     n_ = static_cast<int>(in.size());
-    x_ = in.x; y_ = in.y; z_ = in.z; r_ = in.radius;
-    vx_ = in.vx; vy_ = in.vy; vz_ = in.vz; wx_ = in.wx; wy_ = in.wy; wz_ = in.wz;
+    state_.reset(new double[state_size()]());
+    bind_columns();
+    const std::vector<double>* from[kStateStride] = {&in.x, &in.y, &in.z, &in.radius, &in.vx,
+                                                     &in.vy, &in.vz, &in.wx, &in.wy, &in.wz};
+    for (int c = 0; c < kStateStride; ++c)
+      for (int i = 0; i < n_; ++i) state_[kStateStride * static_cast<std::size_t>(i) + c] = (*from[c])[i];
     id_ = in.id;
     if (static_cast<int>(id_.size()) != n_) {
       id_.resize(n_);
@@ -418,9 +431,10 @@ class Engine final : public EngineBase {
   BedView view() const override {
     BedView v;
     v.count = n_;
-    v.x = x_.data(); v.y = y_.data(); v.z = z_.data(); v.radius = r_.data();
-    v.vx = vx_.data(); v.vy = vy_.data(); v.vz = vz_.data();
-    v.wx = wx_.data(); v.wy = wy_.data(); v.wz = wz_.data();
+    v.stride = kStateStride;
+    v.x = x_.p; v.y = y_.p; v.z = z_.p; v.radius = r_.p;
+    v.vx = vx_.p; v.vy = vy_.p; v.vz = vz_.p;
+    v.wx = wx_.p; v.wy = wy_.p; v.wz = wz_.p;
     v.id = id_.data();
     v.container = cfg_.container;
     v.density = cfg_.density;
@@ -696,7 +710,8 @@ class Engine final : public EngineBase {
     const auto add = [&b](const auto& v) {
       b += v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type);
     };
-    for (const auto* a : {&x_, &y_, &z_, &r_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &x0_}) add(*a);
+    b += state_size() * sizeof(double);
+    add(x0_);
     add(id_); add(cellof_); add(cell_start_); add(cell_awake_);
     add(lists_);
     for (const auto& l : lists_) { add(l.i); add(l.j); add(l.hx); add(l.hy); add(l.hz); }
@@ -744,7 +759,13 @@ class Engine final : public EngineBase {
     out.value(steps_);
     out.value(rebuilds_);
     out.value(need_rebuild_);
-    for (const auto* a : {&x_, &y_, &z_, &r_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &x0_}) out.vector(*a);
+    // one array per quantity, as the format has always been
+    std::vector<double> column(n_);
+    for (const Column* a : columns()) {
+      for (int i = 0; i < n_; ++i) column[i] = (*a)[i];
+      out.vector(column);
+    }
+    out.vector(x0_);
     out.vector(id_);
     if (sleeping()) {  // without sleep the state's format is unchanged
       out.vector(asleep_);
@@ -891,10 +912,7 @@ class Engine final : public EngineBase {
       std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
       for (int i = 0; i < n; ++i) perm[fill[cellof_[i]]++] = i;
     }
-    {
-      std::vector<double> tmp(n);
-      for (auto* a : {&x_, &y_, &z_, &r_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_}) permute_by(perm, *a, tmp);
-    }
+    permute_state(perm);
     if (sleeping())
       for (auto* a : {&asleep_, &slow_checks_}) permute_by(perm, *a, flags_tmp_);
     {
@@ -988,6 +1006,22 @@ class Engine final : public EngineBase {
     a.swap(tmp);
   }
 
+  // The particle records in the new order, through a copy held only here
+  // (not zeroed first: every record is written).
+  void permute_state(const std::vector<std::int32_t>& perm) {
+    const int n = static_cast<int>(perm.size());
+    std::unique_ptr<double[]> moved(new double[state_size()]);
+#pragma omp parallel for num_threads(nthreads_) schedule(static)
+    for (int k = 0; k < n; ++k) {
+      const double* from = state_.get() + kStateStride * static_cast<std::size_t>(perm[k]);
+      double* to = moved.get() + kStateStride * static_cast<std::size_t>(k);
+      for (int c = 0; c < kStateStride; ++c) to[c] = from[c];
+    }
+    for (int c = 0; c < kStatePad; ++c) moved[kStateStride * static_cast<std::size_t>(n) + c] = 0.0;
+    state_.swap(moved);
+    bind_columns();
+  }
+
   // With sleep: whether each cell holds an awake particle (build_pairs).
   void mark_awake_cells(long long ncell) {
     if (!sleeping()) return;
@@ -1074,7 +1108,7 @@ class Engine final : public EngineBase {
       x_[i] = x0_[3 * i]; y_[i] = x0_[3 * i + 1]; z_[i] = x0_[3 * i + 2];
     }
     if (!rebuild()) throw InputError("DEM checkpoint: particle order does not match its neighbour list (corrupt)");
-    x_.swap(cx); y_.swap(cy); z_.swap(cz);
+    for (int i = 0; i < n_; ++i) { x_[i] = cx[i]; y_[i] = cy[i]; z_[i] = cz[i]; }
   }
 
   // ---- contact history ---------------------------------------------------
@@ -1544,10 +1578,7 @@ class Engine final : public EngineBase {
     const int lo = B.lo;
     double* fx = B.comp(0); double* fy = B.comp(1); double* fz = B.comp(2);
     double* tx = B.comp(3); double* ty = B.comp(4); double* tz = B.comp(5);
-    const double* X = x_.data(); const double* Y = y_.data(); const double* Z = z_.data();
-    const double* R = r_.data();
-    const double* VX = vx_.data(); const double* VY = vy_.data(); const double* VZ = vz_.data();
-    const double* WX = wx_.data(); const double* WY = wy_.data(); const double* WZ = wz_.data();
+    const double* S = state_.get();
     const double mu = Law::mu_pp(p_);
     const Params p = p_;
     const double rho43pi = cfg_.density * (4.0 / 3.0) * M_PI;
@@ -1557,9 +1588,11 @@ class Engine final : public EngineBase {
     double* HY = kHistory ? L_hist(t, 1) : nullptr;
     double* HZ = kHistory ? L_hist(t, 2) : nullptr;
 
-    alignas(64) double gdx[kBlock], gdy[kBlock], gdz[kBlock], gvx[kBlock], gvy[kBlock], gvz[kBlock];
-    alignas(64) double gri[kBlock], grj[kBlock], grwx[kBlock], grwy[kBlock], grwz[kBlock];
-    alignas(64) double gwsx[kBlock], gwsy[kBlock], gwsz[kBlock], greff[kBlock], gmeff[kBlock];
+    // the block: position and velocity differences, ri w_i + rj w_j and
+    // w_i + w_j, 4 doubles a pair (x y z, the 4th unused); radii and the
+    // law's pair properties one a pair
+    alignas(64) double gd[4 * kBlock], gv[4 * kBlock], grw[4 * kBlock], gws[4 * kBlock];
+    alignas(64) double gri[kBlock], grj[kBlock], greff[kBlock], gmeff[kBlock];
     alignas(64) double oFx[kBlock], oFy[kBlock], oFz[kBlock];
     alignas(64) double oGix[kBlock], oGiy[kBlock], oGiz[kBlock], oGjx[kBlock], oGjy[kBlock], oGjz[kBlock];
 
@@ -1567,14 +1600,22 @@ class Engine final : public EngineBase {
       const int nb = std::min(kBlock, np - s);
       const std::int32_t* I = L.i.data() + s;
       const std::int32_t* J = L.j.data() + s;
+      // Each record as three 4-wide loads (x y z r, vx vy vz wx, wx wy wz
+      // and the next record's x), the block kept as 4 doubles a pair: a
+      // third of the loads and stores of one scalar per quantity (measured:
+      // README, "Performance design").
+      using detail::Vec4;
       for (int b = 0; b < nb; ++b) {
-        const int i = I[b], j = J[b];
-        gdx[b] = X[i] - X[j]; gdy[b] = Y[i] - Y[j]; gdz[b] = Z[i] - Z[j];
-        gvx[b] = VX[i] - VX[j]; gvy[b] = VY[i] - VY[j]; gvz[b] = VZ[i] - VZ[j];
-        const double ri = R[i], rj = R[j];
+        const double* si = S + kStateStride * static_cast<std::size_t>(I[b]);
+        const double* sj = S + kStateStride * static_cast<std::size_t>(J[b]);
+        const Vec4 pi = *reinterpret_cast<const Vec4*>(si), pj = *reinterpret_cast<const Vec4*>(sj);
+        const Vec4 wi = *reinterpret_cast<const Vec4*>(si + kW), wj = *reinterpret_cast<const Vec4*>(sj + kW);
+        const double ri = pi[3], rj = pj[3];
+        *reinterpret_cast<Vec4*>(gd + 4 * b) = pi - pj;
+        *reinterpret_cast<Vec4*>(gv + 4 * b) = *reinterpret_cast<const Vec4*>(si + kV) - *reinterpret_cast<const Vec4*>(sj + kV);
+        *reinterpret_cast<Vec4*>(grw + 4 * b) = ri * wi + rj * wj;
+        *reinterpret_cast<Vec4*>(gws + 4 * b) = wi + wj;
         gri[b] = ri; grj[b] = rj;
-        grwx[b] = ri * WX[i] + rj * WX[j]; grwy[b] = ri * WY[i] + rj * WY[j]; grwz[b] = ri * WZ[i] + rj * WZ[j];
-        gwsx[b] = WX[i] + WX[j]; gwsy[b] = WY[i] + WY[j]; gwsz[b] = WZ[i] + WZ[j];
       }
       if constexpr (Law::kNeedsPairProperties) {
         for (int b = 0; b < nb; ++b) {
@@ -1588,7 +1629,7 @@ class Engine final : public EngineBase {
       }
 #pragma omp simd
       for (int b = 0; b < nb; ++b) {
-        const double dx = gdx[b], dy = gdy[b], dz = gdz[b];
+        const double dx = gd[4 * b], dy = gd[4 * b + 1], dz = gd[4 * b + 2];
         const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
         const double inv = 1.0 / dist;
         const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
@@ -1597,11 +1638,12 @@ class Engine final : public EngineBase {
         const double d = touch ? ov : 0.0;
         const double hd = 0.5 * d;
         const double hs = slip_shift * hd;  // the slip's lever shift: hd, or 0 with the full radii
-        const double Wx = grwx[b] - hs * gwsx[b], Wy = grwy[b] - hs * gwsy[b], Wz = grwz[b] - hs * gwsz[b];
+        const double Wx = grw[4 * b] - hs * gws[4 * b], Wy = grw[4 * b + 1] - hs * gws[4 * b + 1],
+                     Wz = grw[4 * b + 2] - hs * gws[4 * b + 2];
         // relative velocity of the contact point: dv - W x n
-        const double vrx = gvx[b] - (Wy * nz - Wz * ny);
-        const double vry = gvy[b] - (Wz * nx - Wx * nz);
-        const double vrz = gvz[b] - (Wx * ny - Wy * nx);
+        const double vrx = gv[4 * b] - (Wy * nz - Wz * ny);
+        const double vry = gv[4 * b + 1] - (Wz * nx - Wx * nz);
+        const double vrz = gv[4 * b + 2] - (Wx * ny - Wy * nx);
         const double vsep = vrx * nx + vry * ny + vrz * nz;
         double fn, gt;
         Law::normal(p, d, -vsep, greff[b], gmeff[b], fn, gt);
@@ -1972,7 +2014,27 @@ class Engine final : public EngineBase {
   long long sleep_check_count_ = 0;
   double asleep_fraction_sum_ = 0;
   bool need_rebuild_ = true;
-  std::vector<double> x_, y_, z_, r_, vx_, vy_, vz_, wx_, wy_, wz_;
+  // ---- particle state: one record per particle, memory order -------------
+  // x y z r vx vy vz wx wy wz. The pair kernel loads 4 doubles at 0 (x..r),
+  // kV (vx..wx) and kW (wx..wz and one past the record: kStatePad keeps the
+  // last record's load inside the array).
+  static constexpr int kStateStride = 10, kV = 4, kW = 7, kStatePad = 4;
+  std::unique_ptr<double[]> state_;  // state_size() doubles
+  std::size_t state_size() const { return kStateStride * static_cast<std::size_t>(n_) + kStatePad; }
+  // One quantity of every particle: column[i] = state_[kStateStride * i + its offset].
+  struct Column {
+    double* p = nullptr;
+    double& operator[](std::size_t i) const { return p[kStateStride * i]; }
+  };
+  Column x_, y_, z_, r_, vx_, vy_, vz_, wx_, wy_, wz_;
+  std::array<const Column*, kStateStride> columns() const {
+    return {&x_, &y_, &z_, &r_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_};
+  }
+  // after every (re)allocation of state_
+  void bind_columns() {
+    Column* c[kStateStride] = {&x_, &y_, &z_, &r_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_};
+    for (int k = 0; k < kStateStride; ++k) c[k]->p = state_.get() + k;
+  }
   std::vector<std::int32_t> id_;
   std::vector<double> x0_;
   std::vector<std::int32_t> cellof_;  // during a rebuild only

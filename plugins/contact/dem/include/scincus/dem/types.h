@@ -13,6 +13,7 @@
 //
 // Units: SI throughout (m, kg, s, N, rad).
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -172,12 +173,16 @@ struct EngineStats {
 };
 
 /// The bed as other plugins see it: World::find_service<dem::BedView>().
-/// Arrays are SoA, `count` entries each, in the engine's current memory order
-/// (which changes when the neighbour list is rebuilt): read the pointers each
-/// time you use them and identify particles by `id`. Valid between steps.
+/// `count` particles in the engine's current memory order (which changes when
+/// the neighbour list is rebuilt): read the view each time you use it and
+/// identify particles by `id`. Valid between steps. Particle i's quantities
+/// are x[i * stride], y[i * stride], ... (the DEM engine keeps each particle's
+/// state in one record, stride 10; another engine may give 1): read them
+/// with x_at(i) and the like. `id` has stride 1.
 struct BedView {
-  static constexpr const char* kServiceName = "scincus.dem.BedView/1";
+  static constexpr const char* kServiceName = "scincus.dem.BedView/2";
   int count = 0;
+  int stride = 1;  // doubles from one particle's x (y, z, radius, ...) to the next's
   const double* x = nullptr;
   const double* y = nullptr;
   const double* z = nullptr;
@@ -194,6 +199,20 @@ struct BedView {
   double surface_z = NAN;   // levelled surface height of a prepared bed (m); NaN otherwise
   double packing_fraction = NAN;
   double time_s = 0;        // engine time
+
+  double x_at(int i) const { return x[at(i)]; }
+  double y_at(int i) const { return y[at(i)]; }
+  double z_at(int i) const { return z[at(i)]; }
+  double radius_at(int i) const { return radius[at(i)]; }
+  double vx_at(int i) const { return vx[at(i)]; }
+  double vy_at(int i) const { return vy[at(i)]; }
+  double vz_at(int i) const { return vz[at(i)]; }
+  double wx_at(int i) const { return wx[at(i)]; }
+  double wy_at(int i) const { return wy[at(i)]; }
+  double wz_at(int i) const { return wz[at(i)]; }
+
+ private:
+  std::size_t at(int i) const { return static_cast<std::size_t>(stride) * static_cast<std::size_t>(i); }
 };
 
 /// Each particle's contacts now (EngineBase::particle_contacts), in the
