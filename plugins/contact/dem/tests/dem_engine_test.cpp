@@ -438,11 +438,17 @@ TEST(DemFaults, TooCoarseStepBlowsUpIntoSimulationError) {
   }
 }
 
-TEST(DemState, SavedAndLoadedEngineContinuesBitIdentically) {
-  HertzCoulomb::Params p;
+// A small bed to pour: 6 x 5 cm, filled 3 cm deep.
+BedSpec small_bed() {
   BedSpec s;
   s.container.hi[0] = 0.06; s.container.hi[1] = 0.05; s.container.hi[2] = 1;
   s.fill_depth = 0.03;
+  return s;
+}
+
+TEST(DemState, SavedAndLoadedEngineContinuesBitIdentically) {
+  HertzCoulomb::Params p;
+  const BedSpec s = small_bed();
   EngineConfig c;
   c.container = s.container;
   c.threads = 2;
@@ -473,9 +479,7 @@ TEST(DemState, SavedAndLoadedEngineContinuesBitIdentically) {
 // engine's own copy in id order does, after the sort has moved them.
 TEST(DemState, ViewGivesEveryQuantityOfEveryParticle) {
   HertzCoulomb::Params p;
-  BedSpec s;
-  s.container.hi[0] = 0.05; s.container.hi[1] = 0.04; s.container.hi[2] = 1;
-  s.fill_depth = 0.02;
+  const BedSpec s = small_bed();
   EngineConfig c;
   c.container = s.container;
   Engine<HertzCoulomb> e(c, p);
