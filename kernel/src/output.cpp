@@ -76,6 +76,7 @@ const std::vector<OutputDecl>& kernel_output_decls() {
       output_file("scene.resolved.yaml", "the scene with every default, expression and --set resolved"),
       output_file("status", "the run's status word alone (running, ok, failed, interrupted), for job scripts"),
       output_file("checkpoint.bin", "the state to resume from (--checkpoint-every, or a run stopped by a signal)"),
+      output_file("checkpoint_every_s", "the run's --checkpoint-every in seconds, which a resumed run keeps unless given another"),
   };
   return decls;
 }

@@ -36,6 +36,21 @@ void write_file_atomically(const std::string& path, const std::string& text) {
     throw SimulationError("cannot write " + path + ": " + std::strerror(errno));
 }
 
+// The checkpoint interval a run was started with, kept beside its
+// checkpoint (DIR/checkpoint_every_s) so that a resumed run keeps writing
+// checkpoints as often unless told otherwise: a resumed run that is stopped
+// again then loses no more than the first part would have. 0: none kept.
+double kept_checkpoint_interval_s(const std::string& dir) {
+  std::FILE* f = std::fopen((dir + "/checkpoint_every_s").c_str(), "r");
+  if (!f) return 0.0;
+  double every_s = 0.0;
+  const bool read = std::fscanf(f, "%lf", &every_s) == 1;
+  std::fclose(f);
+  if (!read || !std::isfinite(every_s) || every_s <= 0)
+    throw InputError(dir + "/checkpoint_every_s: not a positive number of seconds (damaged?)");
+  return every_s;
+}
+
 WorldSettings settings_from(const ParamSet& w) {
   WorldSettings s;
   s.dt_s = w.real("dt_s");
@@ -104,6 +119,15 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
     make_directories(options.output_dir);
     make_directories(options.output_dir + "/series");
     if (!options.resume) write_file_atomically(options.output_dir + "/scene.resolved.yaml", scene.resolved_yaml);
+  }
+  double checkpoint_every_s = options.checkpoint_every_s;
+  if (!options.output_dir.empty()) {
+    if (options.resume && checkpoint_every_s <= 0) checkpoint_every_s = kept_checkpoint_interval_s(options.output_dir);
+    if (checkpoint_every_s > 0) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%.17g\n", checkpoint_every_s);
+      write_file_atomically(options.output_dir + "/checkpoint_every_s", text);
+    }
   }
   WorldSettings settings = settings_from(scene.world);
   World world(settings, options.output_dir);
@@ -190,7 +214,7 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
   std::string not_checkpointable;
   for (auto* slot : all)
     if (!slot->plugin->supports_checkpoint()) not_checkpointable = slot->label;
-  if (!not_checkpointable.empty() && (options.checkpoint_every_s > 0 || options.resume))
+  if (!not_checkpointable.empty() && (checkpoint_every_s > 0 || options.resume))
     throw InputError(not_checkpointable +
                      " does not support checkpoints (its plugin does not declare supports_checkpoint() with "
                      "save_state/load_state): run without --checkpoint-every / --resume");
@@ -260,8 +284,8 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
 
   try {
     const long long checkpoint_every_steps =
-        options.checkpoint_every_s > 0
-            ? std::max(1LL, static_cast<long long>(std::llround(options.checkpoint_every_s / settings.dt_s)))
+        checkpoint_every_s > 0
+            ? std::max(1LL, static_cast<long long>(std::llround(checkpoint_every_s / settings.dt_s)))
             : 0;
     for (long long step = world.step_index(); step < steps; ++step) {
       const bool stop_here = options.stop_at_s > 0 && world.time_s() >= options.stop_at_s - 0.5 * settings.dt_s;

@@ -51,6 +51,31 @@ TEST(Checkpoint, ResumedRunEqualsUninterruptedBitForBit) {
   expect_same_outputs(dir + "/whole", dir + "/split");
 }
 
+// A resumed run given no interval keeps the one its first part was started
+// with: its checkpoint moves on past where it was resumed, so a second stop
+// loses no more than the first would have.
+TEST(Checkpoint, ResumedRunKeepsCheckpointingAtItsInterval) {
+  std::string dir = scincus::test::make_temp_dir("ckpt_every");
+  std::string scene = scene_file(dir, "2.0");
+  auto r = run_scincus("run " + scene + " --quiet --out " + dir + "/run --checkpoint-every 0.25 --stop-at 0.6");
+  ASSERT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_EQ(read_text(dir + "/run/checkpoint_every_s"), "0.25\n");
+  const std::string at_stop = read_text(dir + "/run/checkpoint.bin");
+  r = run_scincus("run --resume " + dir + "/run --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(read_text(dir + "/run/checkpoint.bin") == at_stop) << "no checkpoint after the resume";
+  // that checkpoint (t = 1.75 s) resumes to the same end as the whole run
+  ASSERT_EQ(run_scincus("run " + scene + " --quiet --out " + dir + "/whole").exit_code, 0);
+  r = run_scincus("run --resume " + dir + "/run --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_outputs(dir + "/whole", dir + "/run");
+  // a damaged interval file is refused by name
+  scincus::test::write_text(dir + "/run/checkpoint_every_s", "x\n");
+  r = run_scincus("run --resume " + dir + "/run --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("checkpoint_every_s"), std::string::npos) << r.output;
+}
+
 TEST(Checkpoint, SignalMidRunLeavesAResumableDirectory) {
   std::string dir = scincus::test::make_temp_dir("sigint");
   std::string scene = scene_file(dir, "40.0");

@@ -78,7 +78,8 @@ struct SCINCUS_API RunOptions {
   bool quiet = false;
   bool progress = true;    // shown only on a terminal
   /// Write output_dir/checkpoint.bin every this many seconds of simulated
-  /// time (0: only when a signal stops the run).
+  /// time (0: only when a signal stops the run). Kept in
+  /// output_dir/checkpoint_every_s: a resumed run given 0 uses the kept one.
   double checkpoint_every_s = 0.0;
   /// Continue from output_dir/checkpoint.bin (the scene must be the one
   /// that wrote it: its scene.resolved.yaml).
