@@ -389,8 +389,11 @@ class Engine final : public EngineBase {
     rmax_ = 0;
     for (int i = 0; i < n_; ++i) rmax_ = std::max(rmax_, r_[i]);
     x0_.assign(3 * static_cast<std::size_t>(n_), 0.0);
-    // A new particle set starts without contact history.
-    for (auto& l : lists_) { l.hx.clear(); l.hy.clear(); l.hz.clear(); }
+    // A new particle set starts without contact history, and without the
+    // last set's pairs: their indices are the old set's (what reads the
+    // lists before the next rebuild, elastic_energy and particle_contacts,
+    // would read past the new records).
+    for (auto& l : lists_) { l.i.clear(); l.j.clear(); l.hx.clear(); l.hy.clear(); l.hz.clear(); }
     clear_wall_history();
     carry_pending_ = false;
     release_pair_carry();
