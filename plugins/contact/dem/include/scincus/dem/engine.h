@@ -1740,6 +1740,7 @@ class Engine final : public EngineBase {
               asleep_[i] = 0;
               slow_checks_[i] = 0;
               need_rebuild_ = true;
+              clear_forces_of(i);  // left by pairs while it slept (integrate): not this step's
             }
             const double delta = cpt.delta;
             const double* n = cpt.n;
@@ -1785,6 +1786,15 @@ class Engine final : public EngineBase {
     std::vector<double>& h = c == 0 ? L.hx : c == 1 ? L.hy : L.hz;
     if (h.size() != L.i.size()) h.assign(L.i.size(), 0.0);
     return h.data();
+  }
+
+  void clear_forces_of(int i) {
+    for (ForceBuffer& B : bufs_) {
+      if (i < B.lo || i >= B.hi) continue;
+      double* f = B.comp(0) + (i - B.lo);
+      const std::size_t stride = static_cast<std::size_t>(B.hi - B.lo);
+      for (int k = 0; k < 6; ++k) f[k * stride] = 0.0;
+    }
   }
 
   void add_to_owner(int i, const double F[3], const double T[3]) {
@@ -1862,9 +1872,19 @@ class Engine final : public EngineBase {
     // Thread 0 reads the clock after each barrier: four reads a step.
     const auto start = Clock::now();
     Clock::time_point pairs_done, bodies_done;
+    // The body contacts come first: a sleeper a body wakes then starts the
+    // step with no force (body_forces clears what its awake neighbours' pairs
+    // had left in its entries, never read while it slept), and this step's
+    // pairs add to it as to any awake particle.
 #pragma omp parallel num_threads(T)
     {
       const int t = omp_get_thread_num();
+      if (has_bodies) {
+#pragma omp single
+        body_forces(substep);
+        // implicit barrier after single
+      }
+      if (t == 0) bodies_done = Clock::now();
       if constexpr (detail::HasTangentialSpring<Law>::value) {
         if (history_) pair_forces<true>(t);
         else pair_forces<false>(t);
@@ -1873,18 +1893,12 @@ class Engine final : public EngineBase {
       }
 #pragma omp barrier
       if (t == 0) pairs_done = Clock::now();
-      if (has_bodies) {
-#pragma omp single
-        body_forces(substep);
-        // implicit barrier after single
-      }
-      if (t == 0) bodies_done = Clock::now();
       integrate(t, dmax[t], bad[t]);
     }
     const auto integrated = Clock::now();
-    wall_pairs_s_ += seconds_between(start, pairs_done);
-    wall_bodies_s_ += seconds_between(pairs_done, bodies_done);
-    wall_integrate_s_ += seconds_between(bodies_done, integrated);
+    wall_bodies_s_ += seconds_between(start, bodies_done);
+    wall_pairs_s_ += seconds_between(bodies_done, pairs_done);
+    wall_integrate_s_ += seconds_between(pairs_done, integrated);
     ++steps_;
     time_ += cfg_.dt;
     double m = 0;
@@ -1914,7 +1928,7 @@ class Engine final : public EngineBase {
     // each step: a bed mostly asleep then costs nothing for its sleepers,
     // whose entries are never read (what pairs with awake neighbours add to
     // them is dropped when the next rebuild zeroes the buffers, before
-    // anyone wakes). Every entry of every buffer is some particle's, read by
+    // anyone wakes, or when a body wakes one: body_forces). Every entry of every buffer is some particle's, read by
     // the thread that owns it.
     for (int i = a; i < b; ++i) {
       if (asleep && asleep[i]) continue;  // held where it fell asleep, at rest
