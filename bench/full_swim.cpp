@@ -162,8 +162,13 @@ int main(int argc, char** argv) {
     run_until(scene, registry, window);
     const nlohmann::json s = nlohmann::json::parse(read_text(window_dir / "summary.json"));
     // A resumed run counts rebuilds from the original start, as one run would.
-    const double rebuilds = number(s, "dem_neighbor_rebuilds") -
-                            number(nlohmann::json::parse(read_text(start_dir / "summary.json")), "dem_neighbor_rebuilds");
+    // The start's summary must be of the run stopped at the window's start
+    // (a folder copied from a longer run holds that run's count: not known).
+    const nlohmann::json start_summary = nlohmann::json::parse(read_text(start_dir / "summary.json"));
+    const bool start_count_known = std::fabs(number(start_summary, "sim_time_s") - start_s) < 1e-9;
+    const double rebuilds = start_count_known ? number(s, "dem_neighbor_rebuilds") -
+                                                    number(start_summary, "dem_neighbor_rebuilds")
+                                              : NAN;
 
     const double setup = number(s, "setup_wall_s");
     const double stepping = number(s, "gait_wall_s") + number(s, "contacts_wall_s") + number(s, "multibody_wall_s") +
@@ -188,8 +193,13 @@ int main(int argc, char** argv) {
                             {"sensors", "sensors_wall_s"}};
     std::printf("%s: %lld particles, window %g s from t = %g s (%.0f steps), %d threads\n", o.scene.c_str(), particles,
                 sim_s, start_s, steps, o.threads);
-    std::printf("  stepping %.2f s wall: %.4g particle-steps/s; neighbour rebuilds %g (one per %.0f steps)\n",
-                stepping, rate, rebuilds, steps / std::max(1.0, rebuilds));
+    if (start_count_known)
+      std::printf("  stepping %.2f s wall: %.4g particle-steps/s; neighbour rebuilds %g (one per %.0f steps)\n",
+                  stepping, rate, rebuilds, steps / std::max(1.0, rebuilds));
+    else
+      std::printf("  stepping %.2f s wall: %.4g particle-steps/s; neighbour rebuilds not known (%s/summary.json is "
+                  "not of a run stopped at t = %g s)\n",
+                  stepping, rate, start_dir.string().c_str(), start_s);
     double dem_sum = 0;
     for (const Phase& p : phases) {
       const double v = number(s, p.key);
@@ -201,8 +211,9 @@ int main(int argc, char** argv) {
     std::printf("  bed from cache and setup %.1f s; projected whole run (%g s simulated): %.0f s = %.1f min\n", setup,
                 duration_s, projected_s, projected_s / 60);
     std::printf("{\"scene\": \"%s\", \"particles\": %lld, \"threads\": %d, \"start_s\": %g, \"window_s\": %g, "
-                "\"steps\": %.0f, \"stepping_wall_s\": %.6g, \"particle_steps_per_s\": %.6g, \"rebuilds\": %g",
-                o.scene.c_str(), particles, o.threads, start_s, sim_s, steps, stepping, rate, rebuilds);
+                "\"steps\": %.0f, \"stepping_wall_s\": %.6g, \"particle_steps_per_s\": %.6g, \"rebuilds\": %s",
+                o.scene.c_str(), particles, o.threads, start_s, sim_s, steps, stepping, rate,
+                start_count_known ? std::to_string(static_cast<long long>(rebuilds)).c_str() : "null");
     for (const Phase& p : phases) std::printf(", \"%s\": %.6g", p.key, number(s, p.key));
     std::printf(", \"setup_wall_s\": %.6g, \"projected_run_s\": %.6g}\n", setup, projected_s);
     return 0;

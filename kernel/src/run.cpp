@@ -127,6 +127,10 @@ RunResult run_scene(const ResolvedScene& scene, const Registry& registry, const 
       char text[64];
       std::snprintf(text, sizeof text, "%.17g\n", checkpoint_every_s);
       write_file_atomically(options.output_dir + "/checkpoint_every_s", text);
+    } else if (!options.resume) {
+      // a fresh run without checkpoints in a folder an earlier run used: its
+      // interval is not this run's (a resume would take it up)
+      std::remove((options.output_dir + "/checkpoint_every_s").c_str());
     }
   }
   WorldSettings settings = settings_from(scene.world);

@@ -74,6 +74,11 @@ TEST(Checkpoint, ResumedRunKeepsCheckpointingAtItsInterval) {
   r = run_scincus("run --resume " + dir + "/run --quiet");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("checkpoint_every_s"), std::string::npos) << r.output;
+  // a fresh run into the same folder without an interval leaves none behind
+  // for its own resume to take up
+  r = run_scincus("run " + scene + " --quiet --out " + dir + "/run --stop-at 0.6");
+  ASSERT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_FALSE(scincus::test::file_exists(dir + "/run/checkpoint_every_s"));
 }
 
 TEST(Checkpoint, SignalMidRunLeavesAResumableDirectory) {

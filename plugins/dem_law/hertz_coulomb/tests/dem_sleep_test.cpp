@@ -125,6 +125,59 @@ TEST(DemSleep, TheStillEndSleepsAtRestAndTheBodyKeepsItsNeighboursAwake) {
   EXPECT_GT(held, 0.15 * after.size());
 }
 
+TEST(DemSleep, ASleeperABodyWakesFeelsOnlyThisStepsForces) {
+  // A sleeper's force entries collect what its awake neighbours' pairs add
+  // while it sleeps (never read; the next rebuild zeroes them). A body that
+  // touches a sleeper wakes it at once, and its step must see that step's
+  // forces alone: the same as in the same state resumed from a checkpoint,
+  // whose buffers start at zero.
+  Plough a(1, 5e-3);
+  a.run(4010, 10);  // between two sleep checks (every 200 steps): the sleepers have collected
+  scincus::StateWriter out;
+  a.engine.save_state(out);
+  Plough c(1, 5e-3);
+  scincus::StateReader in(out.buffer().data(), out.buffer().size(), "test");
+  c.engine.load_state(in);
+  // a sleeper touching an awake bead, and a small sphere just touching it
+  // from the other side
+  const ParticleArrays q = a.engine.particles();
+  auto at_rest = [&](std::size_t i) { return q.vx[i] == 0 && q.vy[i] == 0 && q.vz[i] == 0; };
+  int k = -1, j = -1;
+  for (std::size_t i = 0; i < q.size() && k < 0; ++i) {
+    if (!at_rest(i)) continue;
+    for (std::size_t m = 0; m < q.size(); ++m) {
+      const double dx = q.x[i] - q.x[m], dy = q.y[i] - q.y[m], dz = q.z[i] - q.z[m];
+      if (m != i && !at_rest(m) && std::sqrt(dx * dx + dy * dy + dz * dz) < q.radius[i] + q.radius[m]) {
+        k = static_cast<int>(i);
+        j = static_cast<int>(m);
+        break;
+      }
+    }
+  }
+  ASSERT_GE(k, 0) << "a sleeper next to an awake bead";
+  const double d[3] = {q.x[k] - q.x[j], q.y[k] - q.y[j], q.z[k] - q.z[j]};
+  const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  scincus::dem::BodyState b;
+  b.shape = 0;
+  b.radius = 0.0005;
+  const double reach = q.radius[k] + b.radius - 5e-5;  // 0.05 mm of overlap
+  b.pos[0] = q.x[k] + reach * d[0] / len;
+  b.pos[1] = q.y[k] + reach * d[1] / len;
+  b.pos[2] = q.z[k] + reach * d[2] / len;
+  a.engine.set_bodies({b});
+  c.engine.set_bodies({b});
+  a.engine.run(1);
+  c.engine.run(1);
+  const ParticleArrays x = a.engine.particles(), y = c.engine.particles();
+  EXPECT_FALSE(x.vx[k] == 0 && x.vy[k] == 0 && x.vz[k] == 0) << "the body woke it";
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    ASSERT_EQ(x.vx[i], y.vx[i]) << "particle " << i << (static_cast<int>(i) == k ? " (the one woken)" : "");
+    ASSERT_EQ(x.vy[i], y.vy[i]) << i;
+    ASSERT_EQ(x.vz[i], y.vz[i]) << i;
+    ASSERT_EQ(x.wx[i], y.wx[i]) << i;
+  }
+}
+
 TEST(DemSleep, BodyForceStaysWithinTheStatedBoundOfThePlainPath) {
   // Sleepers are held where they fell asleep: what they would still have
   // crept (below 5 mm/s, against the body's 0.1 m/s), and what the ploughed

@@ -965,6 +965,12 @@ class Engine final : public EngineBase {
       if (b.f.size() != need || b.f.capacity() != need) std::vector<double>(need).swap(b.f);
       else std::fill(b.f.begin(), b.f.end(), 0.0);
     }
+    shared_end_.assign(T, 0);
+    int reach = 0;  // 1 + the highest particle an earlier thread's buffer covers
+    for (int t = 0; t < T; ++t) {
+      shared_end_[t] = std::clamp(reach, range_[t], range_[t + 1]);
+      reach = std::max(reach, bufs_[t].hi);
+    }
     if (history_) release_pair_carry();
     std::vector<std::int32_t>().swap(cellof_);
     std::vector<std::uint8_t>().swap(cell_awake_);
@@ -1930,18 +1936,32 @@ class Engine final : public EngineBase {
     // them is dropped when the next rebuild zeroes the buffers, before
     // anyone wakes, or when a body wakes one: body_forces). Every entry of every buffer is some particle's, read by
     // the thread that owns it.
+    // Past shared_end_[t] no earlier thread's buffer reaches (its pairs end
+    // below), so only this thread's own buffer is read: the same sum, 0 plus
+    // the one term, without the walk over every buffer.
+    const int shared_end = shared_end_[t];
+    ForceBuffer& own = bufs_[t];
+    double* const own_f[6] = {own.comp(0), own.comp(1), own.comp(2), own.comp(3), own.comp(4), own.comp(5)};
+    const int own_lo = own.lo;
     for (int i = a; i < b; ++i) {
       if (asleep && asleep[i]) continue;  // held where it fell asleep, at rest
       double F[3] = {0, 0, 0}, Tq[3] = {0, 0, 0};
-      for (int s = 0; s < T; ++s) {
-        ForceBuffer& B = bufs_[s];
-        if (i < B.lo || i >= B.hi) continue;
-        const int k = i - B.lo;
-        double* f = B.comp(0) + k;
-        const std::size_t stride = static_cast<std::size_t>(B.hi - B.lo);
-        F[0] += f[0]; F[1] += f[stride]; F[2] += f[2 * stride];
-        Tq[0] += f[3 * stride]; Tq[1] += f[4 * stride]; Tq[2] += f[5 * stride];
-        for (int c = 0; c < 6; ++c) f[c * stride] = 0.0;
+      if (i >= shared_end) {
+        const int k = i - own_lo;
+        F[0] += own_f[0][k]; F[1] += own_f[1][k]; F[2] += own_f[2][k];
+        Tq[0] += own_f[3][k]; Tq[1] += own_f[4][k]; Tq[2] += own_f[5][k];
+        for (int c = 0; c < 6; ++c) own_f[c][k] = 0.0;
+      } else {
+        for (int s = 0; s < T; ++s) {
+          ForceBuffer& B = bufs_[s];
+          if (i < B.lo || i >= B.hi) continue;
+          const int k = i - B.lo;
+          double* f = B.comp(0) + k;
+          const std::size_t stride = static_cast<std::size_t>(B.hi - B.lo);
+          F[0] += f[0]; F[1] += f[stride]; F[2] += f[2 * stride];
+          Tq[0] += f[3 * stride]; Tq[1] += f[4 * stride]; Tq[2] += f[5 * stride];
+          for (int c = 0; c < 6; ++c) f[c * stride] = 0.0;
+        }
       }
       const double r = r_[i];
       // the walls in reach, by slot (floor, lid, x lo/hi, y lo/hi)
@@ -2044,13 +2064,16 @@ class Engine final : public EngineBase {
     double& operator[](std::size_t i) const { return p[kStateStride * i]; }
   };
   Column x_, y_, z_, r_, vx_, vy_, vz_, wx_, wy_, wz_;
-  std::array<const Column*, kStateStride> columns() const {
-    return {&x_, &y_, &z_, &r_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_};
+  // the columns in record order (the one list of them; const or not as the engine)
+  template <class Self>
+  static auto column_list(Self& e) {
+    return std::array{&e.x_, &e.y_, &e.z_, &e.r_, &e.vx_, &e.vy_, &e.vz_, &e.wx_, &e.wy_, &e.wz_};
   }
+  std::array<const Column*, kStateStride> columns() const { return column_list(*this); }
   // after every (re)allocation of state_
   void bind_columns() {
-    Column* c[kStateStride] = {&x_, &y_, &z_, &r_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_};
-    for (int k = 0; k < kStateStride; ++k) c[k]->p = state_.get() + k;
+    int k = 0;
+    for (Column* c : column_list(*this)) c->p = state_.get() + k++;
   }
   std::vector<std::int32_t> id_;
   std::vector<double> x0_;
@@ -2062,6 +2085,9 @@ class Engine final : public EngineBase {
   std::vector<PairList> lists_;
   std::vector<ForceBuffer> bufs_;
   std::vector<int> range_;
+  // per thread: its particles below this one an earlier thread's pairs reach
+  // too (that buffer's overlap into this range); the rest only its own
+  std::vector<int> shared_end_;
   std::vector<BodyState> bodies_;
   std::vector<BodyLoad> loads_;
   std::vector<double> thread_max_;
