@@ -1934,8 +1934,8 @@ class Engine final : public EngineBase {
     // each step: a bed mostly asleep then costs nothing for its sleepers,
     // whose entries are never read (what pairs with awake neighbours add to
     // them is dropped when the next rebuild zeroes the buffers, before
-    // anyone wakes, or when a body wakes one: body_forces). Every entry of every buffer is some particle's, read by
-    // the thread that owns it.
+    // anyone wakes, or when a body wakes one: body_forces). Every entry of
+    // every buffer is some particle's, read by the thread that owns it.
     // Past shared_end_[t] no earlier thread's buffer reaches (its pairs end
     // below), so only this thread's own buffer is read: the same sum, 0 plus
     // the one term, without the walk over every buffer.
