@@ -845,6 +845,10 @@ class Engine final : public EngineBase {
     int lo = 0, hi = 0;           // particle range [lo, hi) covered
     std::vector<double> f;        // 6 * (hi - lo): fx.., fy.., fz.., tx.., ty.., tz..
     double* comp(int c) { return f.data() + static_cast<std::size_t>(c) * (hi - lo); }
+    bool covers(int i) const { return i >= lo && i < hi; }
+    std::size_t stride() const { return static_cast<std::size_t>(hi - lo); }
+    // particle i's fx; its other components follow at multiples of stride()
+    double* entry(int i) { return f.data() + (i - lo); }
   };
   struct BodyFrame {
     double m[9];     // rotation body -> world
@@ -1796,10 +1800,9 @@ class Engine final : public EngineBase {
 
   void clear_forces_of(int i) {
     for (ForceBuffer& B : bufs_) {
-      if (i < B.lo || i >= B.hi) continue;
-      double* f = B.comp(0) + (i - B.lo);
-      const std::size_t stride = static_cast<std::size_t>(B.hi - B.lo);
-      for (int k = 0; k < 6; ++k) f[k * stride] = 0.0;
+      if (!B.covers(i)) continue;
+      double* f = B.entry(i);
+      for (int k = 0; k < 6; ++k) f[k * B.stride()] = 0.0;
     }
   }
 
@@ -1954,10 +1957,9 @@ class Engine final : public EngineBase {
       } else {
         for (int s = 0; s < T; ++s) {
           ForceBuffer& B = bufs_[s];
-          if (i < B.lo || i >= B.hi) continue;
-          const int k = i - B.lo;
-          double* f = B.comp(0) + k;
-          const std::size_t stride = static_cast<std::size_t>(B.hi - B.lo);
+          if (!B.covers(i)) continue;
+          double* f = B.entry(i);
+          const std::size_t stride = B.stride();
           F[0] += f[0]; F[1] += f[stride]; F[2] += f[2 * stride];
           Tq[0] += f[3 * stride]; Tq[1] += f[4 * stride]; Tq[2] += f[5 * stride];
           for (int c = 0; c < 6; ++c) f[c * stride] = 0.0;
